@@ -1,0 +1,28 @@
+"""User-facing errors.
+
+Every error a user can cause with bad input (config, network, demand file, CLI flag) is
+one of these. The CLI prints their message and exits non-zero without a traceback, so the
+message must say *where* (file / key), *what* was wrong and *how* to fix it.
+"""
+
+from __future__ import annotations
+
+
+class PrebookSumoError(Exception):
+    """Base class of all errors whose message is meant for the user."""
+
+
+class ConfigError(PrebookSumoError):
+    """A config file or ``--set`` override is invalid."""
+
+
+class NetworkError(PrebookSumoError):
+    """A network file is missing, empty or unusable."""
+
+
+class DemandError(PrebookSumoError):
+    """A request file or trip-record file is missing or malformed."""
+
+
+class SimulationError(PrebookSumoError):
+    """SUMO could not be started or driven."""

@@ -1,0 +1,326 @@
+"""Travel-time, distance and route oracle over a SUMO network.
+
+Planners ask thousands of "how long from here to there" questions per batch, so SUMO's
+own router (``simulation.findRoute``, ~1 ms) and sumolib (~20-185 ms) are far too slow.
+Instead the net is read once with sumolib into an edge graph whose arcs carry the
+junction-internal lane times (a plain length/speed graph underestimates SUMO's times by
+~20 %), and scipy's Dijkstra fills rows of an edge-to-edge matrix. Small nets are
+precomputed whole; big nets compute rows on first use and cache them.
+
+A network position is an edge and an offset on it. The time from ``(e1, x1)`` to
+``(e2, x2)`` is: the rest of ``e1``, the fastest edge sequence from the end of ``e1`` to
+the start of ``e2`` (internal lanes included), and ``x2`` metres into ``e2``; if both lie
+on one edge with ``x2 >= x1`` the vehicle just drives on. Free-flow times are multiplied
+by a travel-time factor of the time of day (a constant or an hourly table).
+
+This module reads the net with sumolib only: no libsumo, so planners and their tests can
+use it without a running simulation.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Protocol
+
+import numpy as np
+import scipy.sparse as sp
+from scipy.sparse import csgraph
+
+from prebook_sumo.errors import NetworkError
+from prebook_sumo.model import EdgeId, Position
+
+VEHICLE_CLASS = "passenger"
+FULL_MATRIX_MAX_EDGES = 4000
+
+
+class NetworkOracle(Protocol):
+    """What planners need of a road network. ``t`` is the departure time [s of day]."""
+
+    def travel_time(self, a: Position, b: Position, t: float = 0.0) -> float: ...
+
+    def distance(self, a: Position, b: Position) -> float: ...
+
+
+@dataclass(frozen=True, slots=True)
+class TravelTimeFactors:
+    """Multiplier of free-flow travel times by hour of day.
+
+    ``hourly`` holds 24 factors (hour 0..23); times past 24 h wrap around. A constant
+    factor is 24 equal values.
+    """
+
+    hourly: tuple[float, ...]
+
+    @classmethod
+    def constant(cls, factor: float) -> TravelTimeFactors:
+        return cls((float(factor),) * 24)
+
+    def at(self, t: float) -> float:
+        return self.hourly[int(t // 3600) % 24]
+
+    @property
+    def daily_mean(self) -> float:
+        return sum(self.hourly) / len(self.hourly)
+
+
+def read_travel_time_factors(path: Path) -> TravelTimeFactors:
+    """Read an hourly factor table with columns ``simulation_time`` [s] and
+    ``travel_time_factor`` (the format of the TLC-derived tables shipped with the data)."""
+    import pandas as pd
+
+    try:
+        table = pd.read_csv(path)
+    except (OSError, ValueError) as exc:
+        raise NetworkError(f"travel-time factor file {path}: cannot be read ({exc})") from None
+    missing = {"simulation_time", "travel_time_factor"} - set(table.columns)
+    if missing:
+        raise NetworkError(
+            f"travel-time factor file {path}: missing column(s) {sorted(missing)}; "
+            "expected columns simulation_time [s] and travel_time_factor"
+        )
+    hours = (table["simulation_time"].astype(float) // 3600).astype(int) % 24
+    if sorted(hours) != list(range(24)):
+        raise NetworkError(
+            f"travel-time factor file {path}: needs exactly one row per hour 0..23 "
+            f"(simulation_time 0, 3600, ..., 82800), found hours {sorted(hours.tolist())}"
+        )
+    factors = dict(zip(hours, table["travel_time_factor"].astype(float), strict=True))
+    if any(not (f > 0 and math.isfinite(f)) for f in factors.values()):
+        raise NetworkError(f"travel-time factor file {path}: factors must be positive numbers")
+    return TravelTimeFactors(tuple(factors[h] for h in range(24)))
+
+
+@dataclass(frozen=True, slots=True)
+class _Row:
+    """Shortest-time tree from the end of one edge: time and distance to the end of
+    every edge along the fastest path, and the predecessor edge for routes."""
+
+    time: np.ndarray
+    dist: np.ndarray
+    pred: np.ndarray
+
+
+class SumoNetwork:
+    """The oracle for a SUMO ``.net.xml``: edges usable by passenger cars and the
+    turn-aware fastest paths between them (free flow times a :class:`TravelTimeFactors`).
+    """
+
+    def __init__(
+        self,
+        net_file: Path,
+        factors: TravelTimeFactors | None = None,
+        *,
+        precompute: bool | None = None,
+    ) -> None:
+        import sumolib
+
+        net_file = Path(net_file)
+        if not net_file.is_file():
+            raise NetworkError(
+                f"network file {net_file} does not exist; set network.net_file to a SUMO "
+                ".net.xml (build one with `prebook-sumo build-net`)"
+            )
+        try:
+            net = sumolib.net.readNet(str(net_file), withInternal=True)
+        except Exception as exc:  # sumolib raises assorted XML/parse errors
+            raise NetworkError(f"network file {net_file} is not a readable SUMO net: {exc}") from None
+        self.net_file = net_file
+        self.factors = factors or TravelTimeFactors.constant(1.0)
+        edges = [
+            e
+            for e in net.getEdges(withInternal=False)
+            if e.getFunction() == "" and e.allows(VEHICLE_CLASS)
+        ]
+        if not edges:
+            raise NetworkError(f"network file {net_file} has no edges that passenger cars may use")
+        self.edge_ids: tuple[EdgeId, ...] = tuple(e.getID() for e in edges)
+        self.index = {eid: i for i, eid in enumerate(self.edge_ids)}
+        self.length = np.array([e.getLength() for e in edges], dtype=np.float64)
+        self.speed = np.array([_edge_speed(e) for e in edges], dtype=np.float64)
+        self.free_time = self.length / self.speed
+        self.edge_from_node = tuple(e.getFromNode().getID() for e in edges)
+        self.edge_to_node = tuple(e.getToNode().getID() for e in edges)
+        self.edge_shape_xy = tuple(e.getShape() for e in edges)
+        rows, cols, times, dists = [], [], [], []
+        best: dict[tuple[int, int], tuple[float, float]] = {}
+        for i, e in enumerate(edges):
+            for target, conns in e.getOutgoing().items():
+                j = self.index.get(target.getID())
+                if j is None:
+                    continue
+                for conn in conns:
+                    if not (conn.getFromLane().allows(VEHICLE_CLASS) and conn.getToLane().allows(VEHICLE_CLASS)):
+                        continue
+                    it, il = _internal_time_length(net, conn)
+                    cand = (it + self.free_time[j], il + self.length[j])
+                    if (i, j) not in best or cand[0] < best[(i, j)][0]:
+                        best[(i, j)] = cand
+        for (i, j), (t, d) in best.items():
+            rows.append(i)
+            cols.append(j)
+            times.append(t)
+            dists.append(d)
+        n = len(edges)
+        self._g_time = sp.csr_matrix((times, (rows, cols)), shape=(n, n))
+        self._g_dist = sp.csr_matrix((dists, (rows, cols)), shape=(n, n))
+        self._successors = [self._g_time.indices[self._g_time.indptr[i] : self._g_time.indptr[i + 1]] for i in range(n)]
+        self._rows: dict[int, _Row] = {}
+        self._loop: dict[int, tuple[float, float, int]] = {}
+        if precompute is None:
+            precompute = n <= FULL_MATRIX_MAX_EDGES
+        if precompute:
+            self.warm(range(n))
+
+    # -- queries ---------------------------------------------------------------------
+    def travel_time(self, a: Position, b: Position, t: float = 0.0) -> float:
+        return self.free_flow_time(a, b) * self.factors.at(t)
+
+    def free_flow_time(self, a: Position, b: Position) -> float:
+        return self._between(a, b)[0]
+
+    def distance(self, a: Position, b: Position) -> float:
+        return self._between(a, b)[1]
+
+    def route(self, a: Position, b: Position) -> list[EdgeId]:
+        """Edges a vehicle at ``a`` drives to reach ``b``: from ``a.edge`` to ``b.edge``."""
+        i, j = self._idx(a.edge), self._idx(b.edge)
+        if i == j and b.offset >= a.offset:
+            return [a.edge]
+        if i == j:
+            _, _, via = self._loop_of(i)
+            return [a.edge, *(self.edge_ids[k] for k in self._path(via, i))]
+        return [self.edge_ids[k] for k in self._path(i, j)]
+
+    def edge_length(self, edge: EdgeId) -> float:
+        return float(self.length[self._idx(edge)])
+
+    def has_edge(self, edge: EdgeId) -> bool:
+        return edge in self.index
+
+    def warm(self, sources: Iterable[int]) -> None:
+        """Compute (and cache) the rows of the given source edge indices in one go."""
+        todo = np.array(sorted(set(sources) - self._rows.keys()), dtype=np.int64)
+        for chunk in np.array_split(todo, max(1, math.ceil(len(todo) / 512))):
+            if len(chunk):
+                self._compute_rows(chunk)
+
+    # -- internals -------------------------------------------------------------------
+    def _idx(self, edge: EdgeId) -> int:
+        try:
+            return self.index[edge]
+        except KeyError:
+            raise NetworkError(
+                f"edge {edge!r} is not a passenger-car edge of {self.net_file}"
+            ) from None
+
+    def _between(self, a: Position, b: Position) -> tuple[float, float]:
+        i, j = self._idx(a.edge), self._idx(b.edge)
+        if i == j and b.offset >= a.offset:
+            d = b.offset - a.offset
+            return d / self.speed[i], d
+        rest_t = (self.length[i] - a.offset) / self.speed[i]
+        rest_d = self.length[i] - a.offset
+        into_t = b.offset / self.speed[j]
+        if i == j:
+            lt, ld, _ = self._loop_of(i)
+            # the loop ends at the end of edge i; drive back to b.offset on it
+            return (
+                rest_t + lt - self.free_time[j] + into_t,
+                rest_d + ld - self.length[j] + b.offset,
+            )
+        row = self._row(i)
+        if not math.isfinite(row.time[j]):
+            raise NetworkError(
+                f"edge {b.edge!r} cannot be reached from {a.edge!r} in {self.net_file}; "
+                "keep only the largest strongly connected component (prebook-sumo build-net does)"
+            )
+        return (
+            rest_t + float(row.time[j]) - self.free_time[j] + into_t,
+            rest_d + float(row.dist[j]) - self.length[j] + b.offset,
+        )
+
+    def _loop_of(self, i: int) -> tuple[float, float, int]:
+        """Fastest way from the end of edge ``i`` back to the end of ``i``: (time, dist,
+        first successor taken)."""
+        if i not in self._loop:
+            best = (math.inf, math.inf, -1)
+            for s in self._successors[i]:
+                row = self._row(int(s))
+                t = self._g_time[i, s] + float(row.time[i])
+                if t < best[0]:
+                    best = (t, self._g_dist[i, s] + float(row.dist[i]), int(s))
+            if best[2] < 0:
+                raise NetworkError(f"edge {self.edge_ids[i]!r} has no way back to itself in {self.net_file}")
+            self._loop[i] = best
+        return self._loop[i]
+
+    def _path(self, i: int, j: int) -> list[int]:
+        pred = self._row(i).pred
+        path = [j]
+        while path[-1] != i:
+            p = int(pred[path[-1]])
+            if p < 0:
+                raise NetworkError(f"no route from {self.edge_ids[i]!r} to {self.edge_ids[j]!r}")
+            path.append(p)
+        return path[::-1]
+
+    def _row(self, i: int) -> _Row:
+        row = self._rows.get(i)
+        if row is None:
+            self._compute_rows(np.array([i]))
+            row = self._rows[i]
+        return row
+
+    def _compute_rows(self, sources: np.ndarray) -> None:
+        time, pred = csgraph.dijkstra(self._g_time, directed=True, indices=sources, return_predecessors=True)
+        n = len(self.edge_ids)
+        for k, src in enumerate(sources):
+            p = pred[k].astype(np.int64)
+            reach = p >= 0
+            step = np.zeros(n)
+            step[reach] = np.asarray(self._g_dist[p[reach], np.nonzero(reach)[0]]).ravel()
+            step[~reach & ~np.isfinite(time[k])] = np.inf
+            self._rows[int(src)] = _Row(
+                time=time[k].astype(np.float64),
+                dist=_accumulate_along_tree(step, p),
+                pred=p.astype(np.int32),
+            )
+
+
+def _accumulate_along_tree(step: np.ndarray, pred: np.ndarray) -> np.ndarray:
+    """Distance from the tree root to every node along the tree, by pointer jumping
+    (O(n log depth), vectorised) instead of a Python walk per node.
+
+    Invariant: ``dist[j]`` is the distance from ``anc[j]`` to ``j``; roots and unreachable
+    nodes point to themselves.
+    """
+    idx = np.arange(len(step))
+    anc = np.where(pred >= 0, pred, idx)
+    dist = step.copy()
+    while np.any(anc != anc[anc]):
+        dist = dist + np.where(anc != idx, dist[anc], 0.0)
+        anc = anc[anc]
+    return dist
+
+
+def _edge_speed(edge: object) -> float:
+    lanes = edge.getLanes()  # type: ignore[attr-defined]
+    return max(lane.getSpeed() for lane in lanes)
+
+
+def _internal_time_length(net: object, conn: object) -> tuple[float, float]:
+    """Time and length of the junction-internal lanes a connection drives through."""
+    t = d = 0.0
+    via = conn.getViaLaneID()  # type: ignore[attr-defined]
+    seen = 0
+    while via and seen < 8:
+        lane = net.getLane(via)  # type: ignore[attr-defined]
+        t += lane.getLength() / lane.getSpeed()
+        d += lane.getLength()
+        nxt = [c.getViaLaneID() for c in lane.getOutgoing() if c.getViaLaneID()]
+        via = nxt[0] if nxt else ""
+        seen += 1
+    return t, d
