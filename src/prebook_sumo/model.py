@@ -124,3 +124,28 @@ class VehicleState:
     @property
     def occupancy(self) -> int:
         return len(self.onboard)
+
+
+@dataclass(frozen=True, slots=True)
+class ServiceParams:
+    """The service promise and the schedule objective's prices (seed-study base values).
+
+    Objective of a schedule [€]: ``c_dis * distance + c_vot * sum(t_dropoff - t_e)
+    - penalty * |served|``.
+    """
+
+    max_wait: float = 360.0
+    max_detour: float = 0.40
+    capacity: int = 4
+    boarding_time: float = 30.0
+    c_dis_per_km: float = 0.25
+    c_vot_per_h: float = 16.2
+    penalty: float = 10_000.0
+
+    @property
+    def c_dis_per_m(self) -> float:
+        return self.c_dis_per_km / 1000.0
+
+    @property
+    def c_vot_per_s(self) -> float:
+        return self.c_vot_per_h / 3600.0

@@ -1,0 +1,345 @@
+"""Scenario configuration: YAML (``yaml.safe_load``) into validated, frozen dataclasses.
+
+Validation happens here, where input enters: an unknown key, a wrong type, a value out of
+range or a missing file raises :class:`~prebook_sumo.errors.ConfigError` whose message
+names the file, the dotted key, the value and what is allowed. Every parameter of the
+seed study exists with its base value as default, so a config only states what differs.
+
+Relative paths in a config file are resolved against that file's directory.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import types
+import typing
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Literal
+
+import yaml
+
+from prebook_sumo.errors import ConfigError
+from prebook_sumo.model import ServiceParams
+
+
+def _range(lo: float | None = None, hi: float | None = None, *, lo_open: bool = False) -> dict[str, Any]:
+    return {"lo": lo, "hi": hi, "lo_open": lo_open}
+
+
+def _f(default: Any, doc: str, **rng: Any) -> Any:
+    return field(default=default, metadata={"doc": doc, **rng})
+
+
+@dataclass(frozen=True)
+class SimulationConfig:
+    start: float = _f(0.0, "simulation start [s of day]", **_range(0))
+    end: float = _f(3600.0, "simulation end [s of day]; requests after it are not loaded", **_range(0))
+    step_length: float = _f(1.0, "SUMO step length [s]", **_range(0.1, 10))
+    seed: int = _f(42, "seed of every random choice (demand, initial positions, SUMO)", **_range(0))
+    drain: float = _f(
+        1800.0,
+        "extra simulated time after `end` in which accepted customers are still served [s]",
+        **_range(0),
+    )
+
+
+@dataclass(frozen=True)
+class NetworkConfig:
+    net_file: Path = _f(Path("../sumo_net/demo/demo.net.xml"), "SUMO .net.xml the fleet drives on")
+    travel_time_factor: float = _f(
+        1.0, "constant factor on free-flow travel times (ignored if factors_file is set)", **_range(0.1, 10)
+    )
+    factors_file: Path | None = _f(
+        None, "hourly travel-time factor CSV (simulation_time, travel_time_factor)"
+    )
+    calibrate_sumo: bool = _f(
+        True, "slow SUMO's fleet by the same factor (vType speedFactor) so plans and SUMO agree"
+    )
+
+
+@dataclass(frozen=True)
+class FleetConfig:
+    size: int = _f(20, "number of vehicles", **_range(1))
+    capacity: int = _f(4, "seats per vehicle", **_range(1, 20))
+
+
+@dataclass(frozen=True)
+class SyntheticDemandConfig:
+    requests_per_hour: float = _f(240.0, "mean request rate of the synthetic generator", **_range(0))
+    min_direct_distance: float = _f(400.0, "shortest trip the generator emits [m]", **_range(0))
+
+
+@dataclass(frozen=True)
+class DemandConfig:
+    source: Literal["synthetic", "file"] = _f("synthetic", "synthetic generator or a request CSV")
+    file: Path | None = _f(None, "request CSV (see README, 'Request file'); needed when source=file")
+    prebooking_share: float = _f(0.0, "share of requests that are pre-booked", **_range(0, 1))
+    synthetic: SyntheticDemandConfig = field(default_factory=SyntheticDemandConfig)
+
+
+@dataclass(frozen=True)
+class ServiceConfig:
+    max_wait: float = _f(360.0, "latest pick-up = earliest pick-up + max_wait [s]", **_range(0))
+    max_detour: float = _f(0.40, "ride time <= (1 + max_detour) * direct time (+ boarding)", **_range(0))
+    boarding_time: float = _f(30.0, "time a stop takes to board or alight [s]", **_range(0))
+    c_dis: float = _f(0.25, "distance cost [€/km]", **_range(0))
+    c_vot: float = _f(16.2, "value of time [€/h] on drop-off - earliest pick-up", **_range(0))
+    penalty: float = _f(10_000.0, "reward P per served request [€]", **_range(0))
+
+
+@dataclass(frozen=True)
+class AlonsoMoraConfig:
+    max_grade: int = _f(8, "largest number of new/reassignable requests in one bundle", **_range(1))
+    max_bundles_per_vehicle: int = _f(
+        100_000, "cap on bundles per vehicle (a cap below the true count can lose optimality)", **_range(1)
+    )
+    candidate_vehicles: int = _f(
+        0, "consider only this many nearest vehicles per request (0: all that can reach it)", **_range(0)
+    )
+    solver: Literal["cpsat", "highs", "scip"] = _f("cpsat", "solver of the assignment ILP")
+    time_limit: float = _f(10.0, "solver time limit per batch [s]", **_range(0, lo_open=True))
+    num_workers: int = _f(2, "solver threads", **_range(1, 64))
+
+
+@dataclass(frozen=True)
+class FboConfig:
+    n_batch_c: int = _f(2, "N_batch^c: batches in a rolling window after the fixed one", **_range(0))
+    n_batch_max_s: int = _f(20, "N_batch^max,s: requests per batch", **_range(1))
+    time_limit: float = _f(30.0, "solver time limit per window [s]", **_range(0, lo_open=True))
+
+
+@dataclass(frozen=True)
+class InsertionConfig:
+    n_insert_max_v: int = _f(25, "N_insert^max,v: nearest vehicles tried per pre-booking", **_range(1))
+
+
+@dataclass(frozen=True)
+class OperatorConfig:
+    online: Literal["alonso_mora", "insertion"] = _f("alonso_mora", "online assignment method")
+    prebooking: Literal["fbo", "insertion"] = _f("fbo", "offline pre-booking planner")
+    repositioning: bool = _f(False, "reactive repositioning of idle vehicles")
+    delta_t: float = _f(60.0, "Δt: time between operator batches [s]", **_range(0, lo_open=True))
+    t_short: float = _f(720.0, "T_short: pre-bookings this close are reassignable [s]", **_range(0))
+    t_rev: float = _f(720.0, "T_rev: pre-booked stops this close are revealed [s]; >= t_short", **_range(0))
+    t_repo: float = _f(3600.0, "T_repo: slack a pre-booked vehicle needs to be repositioned [s]", **_range(0))
+    repositioning_period: float = _f(600.0, "time between repositioning rounds [s]", **_range(0, lo_open=True))
+    alonso_mora: AlonsoMoraConfig = field(default_factory=AlonsoMoraConfig)
+    fbo: FboConfig = field(default_factory=FboConfig)
+    insertion: InsertionConfig = field(default_factory=InsertionConfig)
+
+
+@dataclass(frozen=True)
+class OutputConfig:
+    dir: Path = _f(Path("../output/demo"), "run output folder")
+    edgedata_period: float = _f(900.0, "aggregation period of SUMO edgeData [s]", **_range(1))
+    progress: bool = _f(True, "show a progress bar over simulated time")
+
+
+@dataclass(frozen=True)
+class Config:
+    simulation: SimulationConfig = field(default_factory=SimulationConfig)
+    network: NetworkConfig = field(default_factory=NetworkConfig)
+    fleet: FleetConfig = field(default_factory=FleetConfig)
+    demand: DemandConfig = field(default_factory=DemandConfig)
+    service: ServiceConfig = field(default_factory=ServiceConfig)
+    operator: OperatorConfig = field(default_factory=OperatorConfig)
+    output: OutputConfig = field(default_factory=OutputConfig)
+    source: str = field(default="<defaults>", metadata={"internal": True})
+
+    @property
+    def service_params(self) -> ServiceParams:
+        s = self.service
+        return ServiceParams(
+            max_wait=s.max_wait,
+            max_detour=s.max_detour,
+            capacity=self.fleet.capacity,
+            boarding_time=s.boarding_time,
+            c_dis_per_km=s.c_dis,
+            c_vot_per_h=s.c_vot,
+            penalty=s.penalty,
+        )
+
+
+# -- loading ---------------------------------------------------------------------------
+
+
+def default_config_path() -> Path:
+    """The embedded default scenario: ``configs/demo.yaml`` of the working directory, or of
+    the source checkout this package was installed from."""
+    here = Path.cwd() / "configs" / "demo.yaml"
+    if here.is_file():
+        return here
+    checkout = Path(__file__).resolve().parents[2] / "configs" / "demo.yaml"
+    if checkout.is_file():
+        return checkout
+    raise ConfigError(
+        "no CONFIG given and no configs/demo.yaml found in the current directory; run from the "
+        "prebook-sumo checkout or pass a config file"
+    )
+
+
+def load_config(path: Path | None = None, overrides: list[str] | tuple[str, ...] = ()) -> Config:
+    """Read a YAML config, apply ``key.path=value`` overrides and validate everything."""
+    path = Path(path) if path is not None else default_config_path()
+    if not path.is_file():
+        raise ConfigError(f"config file {path} does not exist")
+    try:
+        data = yaml.safe_load(path.read_text()) or {}
+    except yaml.YAMLError as exc:
+        raise ConfigError(f"config file {path} is not valid YAML: {exc}") from None
+    if not isinstance(data, dict):
+        raise ConfigError(f"config file {path}: the top level must be a mapping of sections")
+    for item in overrides:
+        _apply_override(data, item, path)
+    return config_from_dict(data, source=str(path), base_dir=path.parent)
+
+
+def config_from_dict(data: dict[str, Any], *, source: str = "<dict>", base_dir: Path | None = None) -> Config:
+    base_dir = base_dir or Path.cwd()
+    cfg = _build(Config, data, "", source, base_dir)
+    cfg = dataclasses.replace(cfg, source=source)
+    _check_cross_fields(cfg, source)
+    return cfg
+
+
+def _apply_override(data: dict[str, Any], item: str, source: Path) -> None:
+    key, sep, raw = item.partition("=")
+    if not sep or not key:
+        raise ConfigError(f"--set {item!r}: expected key.path=value, e.g. --set fleet.size=30")
+    try:
+        value = yaml.safe_load(raw)
+    except yaml.YAMLError:
+        value = raw
+    node = data
+    parts = key.split(".")
+    for part in parts[:-1]:
+        child = node.setdefault(part, {})
+        if not isinstance(child, dict):
+            raise ConfigError(f"--set {item!r}: {part!r} is not a section")
+        node = child
+    node[parts[-1]] = value
+
+
+def _build(cls: type, data: Any, prefix: str, source: str, base_dir: Path) -> Any:
+    where = prefix.rstrip(".") or "top level"
+    if data is None:
+        data = {}
+    if not isinstance(data, dict):
+        raise ConfigError(f"{source}: {where} must be a mapping, got {data!r}")
+    hints = typing.get_type_hints(cls)
+    fields = {f.name: f for f in dataclasses.fields(cls) if not f.metadata.get("internal")}
+    unknown = sorted(set(data) - set(fields))
+    if unknown:
+        raise ConfigError(
+            f"{source}: unknown key {prefix}{unknown[0]!s}; allowed keys in {where}: {', '.join(fields)}"
+        )
+    kwargs = {}
+    for name, f in fields.items():
+        if name not in data:
+            continue
+        kwargs[name] = _convert(hints[name], data[name], f"{prefix}{name}", f.metadata, source, base_dir)
+    return cls(**kwargs)
+
+
+def _convert(tp: Any, value: Any, key: str, meta: Any, source: str, base_dir: Path) -> Any:
+    origin = typing.get_origin(tp)
+    if dataclasses.is_dataclass(tp):
+        return _build(tp, value, key + ".", source, base_dir)
+    if origin in (types.UnionType, typing.Union):
+        args = [a for a in typing.get_args(tp) if a is not type(None)]
+        if value is None:
+            return None
+        return _convert(args[0], value, key, meta, source, base_dir)
+    if origin is Literal:
+        allowed = typing.get_args(tp)
+        if value not in allowed:
+            raise ConfigError(f"{source}: {key} = {value!r} is not allowed; choose one of {', '.join(allowed)}")
+        return value
+    if tp is bool:
+        if not isinstance(value, bool):
+            raise ConfigError(f"{source}: {key} = {value!r} must be true or false")
+        return value
+    if tp is int:
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise ConfigError(f"{source}: {key} = {value!r} must be a whole number")
+        _check_range(value, key, meta, source)
+        return value
+    if tp is float:
+        if isinstance(value, bool) or not isinstance(value, int | float):
+            raise ConfigError(f"{source}: {key} = {value!r} must be a number")
+        _check_range(float(value), key, meta, source)
+        return float(value)
+    if tp is Path:
+        if not isinstance(value, str) or not value:
+            raise ConfigError(f"{source}: {key} = {value!r} must be a file path (a string)")
+        p = Path(value).expanduser()
+        return p if p.is_absolute() else (base_dir / p).resolve()
+    raise TypeError(f"config field {key} has unsupported type {tp}")  # a bug, not user input
+
+
+def _check_range(value: float, key: str, meta: Any, source: str) -> None:
+    lo, hi, lo_open = meta.get("lo"), meta.get("hi"), meta.get("lo_open", False)
+    if lo is not None and (value < lo or (lo_open and value == lo)):
+        bound = f"> {lo}" if lo_open else f">= {lo}"
+        raise ConfigError(f"{source}: {key} = {value!r} is out of range; it must be {bound}")
+    if hi is not None and value > hi:
+        raise ConfigError(f"{source}: {key} = {value!r} is out of range; it must be <= {hi}")
+
+
+def _check_cross_fields(cfg: Config, source: str) -> None:
+    sim, op, dem, net = cfg.simulation, cfg.operator, cfg.demand, cfg.network
+    if sim.end <= sim.start:
+        raise ConfigError(f"{source}: simulation.end = {sim.end} must be after simulation.start = {sim.start}")
+    if op.t_rev < op.t_short:
+        raise ConfigError(
+            f"{source}: operator.t_rev = {op.t_rev} must be >= operator.t_short = {op.t_short}"
+        )
+    if op.delta_t < sim.step_length:
+        raise ConfigError(
+            f"{source}: operator.delta_t = {op.delta_t} must be >= simulation.step_length = {sim.step_length}"
+        )
+    if not net.net_file.is_file():
+        raise ConfigError(f"{source}: network.net_file = {net.net_file} does not exist")
+    if net.factors_file is not None and not net.factors_file.is_file():
+        raise ConfigError(f"{source}: network.factors_file = {net.factors_file} does not exist")
+    if dem.source == "file":
+        if dem.file is None:
+            raise ConfigError(f"{source}: demand.source = file needs demand.file (a request CSV)")
+        if not dem.file.is_file():
+            raise ConfigError(f"{source}: demand.file = {dem.file} does not exist")
+
+
+def config_to_dict(cfg: Config) -> dict[str, Any]:
+    """Plain data of a config (paths as strings), e.g. for the resolved config output."""
+
+    def conv(obj: Any) -> Any:
+        if dataclasses.is_dataclass(obj):
+            return {
+                f.name: conv(getattr(obj, f.name))
+                for f in dataclasses.fields(obj)
+                if not f.metadata.get("internal")
+            }
+        if isinstance(obj, Path):
+            return str(obj)
+        return obj
+
+    return conv(cfg)
+
+
+def describe_keys() -> list[tuple[str, str, str]]:
+    """(dotted key, default, description) of every config key, for the README and --help."""
+    out: list[tuple[str, str, str]] = []
+
+    def walk(cls: type, prefix: str) -> None:
+        hints = typing.get_type_hints(cls)
+        for f in dataclasses.fields(cls):
+            if f.metadata.get("internal"):
+                continue
+            if dataclasses.is_dataclass(hints[f.name]):
+                walk(hints[f.name], f"{prefix}{f.name}.")
+            else:
+                out.append((f"{prefix}{f.name}", str(f.default), f.metadata.get("doc", "")))
+
+    walk(Config, "")
+    return out
