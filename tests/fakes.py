@@ -56,7 +56,9 @@ def random_request(
     return Request(rid, kind, 0.0 if kind is RequestKind.PREBOOKED else t, t, o, d)
 
 
-def random_vehicle(rng: random.Random, vid: str, t: float, extent: float = 3000.0, grid: float = 100.0) -> VehicleState:
+def random_vehicle(
+    rng: random.Random, vid: str, t: float, extent: float = 3000.0, grid: float = 100.0
+) -> VehicleState:
     return VehicleState(
         vid, pos(round(rng.uniform(0, extent) / grid) * grid, round(rng.uniform(0, extent) / grid) * grid), t
     )

@@ -6,7 +6,6 @@ import itertools
 import random
 
 import pytest
-from fakes import PARAMS, PlaneOracle, pos, random_request, random_vehicle
 
 from prebook_sumo.model import (
     EndConstraint,
@@ -19,6 +18,8 @@ from prebook_sumo.model import (
     VehicleState,
 )
 from prebook_sumo.schedule import best_insertion, evaluate, make_trip, stops_for
+
+from fakes import PARAMS, PlaneOracle, pos, random_request, random_vehicle
 
 ORACLE = PlaneOracle(speed=10.0)
 

@@ -56,27 +56,82 @@ def main(out_dir: Path) -> None:
     remove = out_dir / "removed_edges.txt"
     remove.write_text("\n".join(edges_against_one_way()) + "\n")
     generate = [
-        "netgenerate", "--grid",
-        "--grid.x-number", str(N_AVENUES), "--grid.y-number", str(N_STREETS),
-        "--grid.x-length", str(AVENUE_SPACING_M), "--grid.y-length", str(STREET_SPACING_M),
-        "--default.speed", str(SPEED_MS), "--default.lanenumber", "1",
-        "--no-turnarounds.except-deadend", "true",
-        "--output-file", str(grid),
+        "netgenerate",
+        "--grid",
+        "--grid.x-number",
+        str(N_AVENUES),
+        "--grid.y-number",
+        str(N_STREETS),
+        "--grid.x-length",
+        str(AVENUE_SPACING_M),
+        "--grid.y-length",
+        str(STREET_SPACING_M),
+        "--default.speed",
+        str(SPEED_MS),
+        "--default.lanenumber",
+        "1",
+        "--no-turnarounds.except-deadend",
+        "true",
+        "--output-file",
+        str(grid),
     ]
     convert = [
-        "netconvert", "--sumo-net-file", str(grid),
-        "--remove-edges.input-file", str(remove),
-        "--no-turnarounds.except-deadend", "true",
-        "--output-file", str(net),
+        "netconvert",
+        "--sumo-net-file",
+        str(grid),
+        "--remove-edges.input-file",
+        str(remove),
+        "--no-turnarounds.except-deadend",
+        "true",
+        "--output-file",
+        str(net),
     ]
     for cmd in (generate, convert):
         print("$", shlex.join(cmd))
         subprocess.run(cmd, check=True)
+    # Corner edges that can only be entered by a U-turn are unreachable once turnarounds
+    # are removed: keep the largest strongly connected component only.
+    outside = edges_outside_largest_scc(net)
+    prune = [
+        "netconvert",
+        "--sumo-net-file",
+        str(net),
+        "--remove-edges.explicit",
+        ",".join(outside),
+        "--no-turnarounds.except-deadend",
+        "true",
+        "--output-file",
+        str(net),
+    ]
+    print("$", shlex.join(prune))
+    subprocess.run(prune, check=True)
     grid.unlink()
     (out_dir / "COMMANDS.txt").write_text(
         "# regenerate with: python tools/make_demo_net.py sumo_net/demo\n"
-        + "\n".join(shlex.join(c) for c in (generate, convert)) + "\n"
+        + "\n".join(shlex.join(c) for c in (generate, convert, prune))
+        + "\n"
     )
+
+
+def edges_outside_largest_scc(net_file: Path) -> list[str]:
+    import numpy as np
+    import scipy.sparse as sp
+    import sumolib
+    from scipy.sparse import csgraph
+
+    net = sumolib.net.readNet(str(net_file))
+    edges = [e for e in net.getEdges() if e.allows("passenger")]
+    index = {e.getID(): i for i, e in enumerate(edges)}
+    rows, cols = [], []
+    for e in edges:
+        for target in e.getOutgoing():
+            if target.getID() in index:
+                rows.append(index[e.getID()])
+                cols.append(index[target.getID()])
+    g = sp.csr_matrix((np.ones(len(rows)), (rows, cols)), shape=(len(edges), len(edges)))
+    _, labels = csgraph.connected_components(g, directed=True, connection="strong")
+    biggest = np.bincount(labels).argmax()
+    return sorted(e.getID() for e, lab in zip(edges, labels, strict=True) if lab != biggest)
 
 
 if __name__ == "__main__":

@@ -53,6 +53,15 @@ class NetworkConfig:
     factors_file: Path | None = _f(
         None, "hourly travel-time factor CSV (simulation_time, travel_time_factor)"
     )
+    leg_overhead: float = _f(
+        5.0,
+        "seconds added to every planned drive between stops: a standing start and a stop "
+        "cost SUMO's car-following model ~5-6 s (measured on the demo net, benchmarks/bench_oracle.py)",
+        **_range(0, 120),
+    )
+    minor_link_penalty: float = _f(
+        1.5, "seconds added per minor (yielding) link, as SUMO's router does", **_range(0, 60)
+    )
     calibrate_sumo: bool = _f(
         True, "slow SUMO's fleet by the same factor (vType speedFactor) so plans and SUMO agree"
     )
@@ -86,6 +95,12 @@ class ServiceConfig:
     c_dis: float = _f(0.25, "distance cost [€/km]", **_range(0))
     c_vot: float = _f(16.2, "value of time [€/h] on drop-off - earliest pick-up", **_range(0))
     penalty: float = _f(10_000.0, "reward P per served request [€]", **_range(0))
+    planning_buffer: float = _f(
+        10.0,
+        "slack [s] the planner keeps on every promise (latest pick-up, ride time) so that "
+        "SUMO's travel-time noise does not break them",
+        **_range(0),
+    )
 
 
 @dataclass(frozen=True)
@@ -123,7 +138,9 @@ class OperatorConfig:
     t_short: float = _f(720.0, "T_short: pre-bookings this close are reassignable [s]", **_range(0))
     t_rev: float = _f(720.0, "T_rev: pre-booked stops this close are revealed [s]; >= t_short", **_range(0))
     t_repo: float = _f(3600.0, "T_repo: slack a pre-booked vehicle needs to be repositioned [s]", **_range(0))
-    repositioning_period: float = _f(600.0, "time between repositioning rounds [s]", **_range(0, lo_open=True))
+    repositioning_period: float = _f(
+        600.0, "time between repositioning rounds [s]", **_range(0, lo_open=True)
+    )
     alonso_mora: AlonsoMoraConfig = field(default_factory=AlonsoMoraConfig)
     fbo: FboConfig = field(default_factory=FboConfig)
     insertion: InsertionConfig = field(default_factory=InsertionConfig)
@@ -158,6 +175,7 @@ class Config:
             c_dis_per_km=s.c_dis,
             c_vot_per_h=s.c_vot,
             penalty=s.penalty,
+            planning_buffer=s.planning_buffer,
         )
 
 
@@ -254,7 +272,9 @@ def _convert(tp: Any, value: Any, key: str, meta: Any, source: str, base_dir: Pa
     if origin is Literal:
         allowed = typing.get_args(tp)
         if value not in allowed:
-            raise ConfigError(f"{source}: {key} = {value!r} is not allowed; choose one of {', '.join(allowed)}")
+            raise ConfigError(
+                f"{source}: {key} = {value!r} is not allowed; choose one of {', '.join(allowed)}"
+            )
         return value
     if tp is bool:
         if not isinstance(value, bool):
@@ -290,11 +310,11 @@ def _check_range(value: float, key: str, meta: Any, source: str) -> None:
 def _check_cross_fields(cfg: Config, source: str) -> None:
     sim, op, dem, net = cfg.simulation, cfg.operator, cfg.demand, cfg.network
     if sim.end <= sim.start:
-        raise ConfigError(f"{source}: simulation.end = {sim.end} must be after simulation.start = {sim.start}")
-    if op.t_rev < op.t_short:
         raise ConfigError(
-            f"{source}: operator.t_rev = {op.t_rev} must be >= operator.t_short = {op.t_short}"
+            f"{source}: simulation.end = {sim.end} must be after simulation.start = {sim.start}"
         )
+    if op.t_rev < op.t_short:
+        raise ConfigError(f"{source}: operator.t_rev = {op.t_rev} must be >= operator.t_short = {op.t_short}")
     if op.delta_t < sim.step_length:
         raise ConfigError(
             f"{source}: operator.delta_t = {op.delta_t} must be >= simulation.step_length = {sim.step_length}"

@@ -131,7 +131,8 @@ class ServiceParams:
     """The service promise and the schedule objective's prices (seed-study base values).
 
     Objective of a schedule [€]: ``c_dis * distance + c_vot * sum(t_dropoff - t_e)
-    - penalty * |served|``.
+    - penalty * |served|``. ``planning_buffer`` [s] is slack the planner keeps on every
+    promise (latest pick-up, ride time) against the noise of SUMO's travel times.
     """
 
     max_wait: float = 360.0
@@ -141,6 +142,7 @@ class ServiceParams:
     c_dis_per_km: float = 0.25
     c_vot_per_h: float = 16.2
     penalty: float = 10_000.0
+    planning_buffer: float = 0.0
 
     @property
     def c_dis_per_m(self) -> float:

@@ -20,7 +20,7 @@ use it without a running simulation.
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Protocol
@@ -34,6 +34,10 @@ from prebook_sumo.model import EdgeId, Position
 
 VEHICLE_CLASS = "passenger"
 FULL_MATRIX_MAX_EDGES = 4000
+# SUMO's router adds this to minor links (--weights.minor-penalty), and its vehicles do
+# slow down there to yield; counting it brings our times to within ~3 % of SUMO's.
+MINOR_LINK_PENALTY = 1.5
+MINOR_LINK_STATES = frozenset("m=sw")
 
 
 class NetworkOracle(Protocol):
@@ -114,6 +118,8 @@ class SumoNetwork:
         factors: TravelTimeFactors | None = None,
         *,
         precompute: bool | None = None,
+        minor_link_penalty: float = MINOR_LINK_PENALTY,
+        leg_overhead: float = 0.0,
     ) -> None:
         import sumolib
 
@@ -129,10 +135,9 @@ class SumoNetwork:
             raise NetworkError(f"network file {net_file} is not a readable SUMO net: {exc}") from None
         self.net_file = net_file
         self.factors = factors or TravelTimeFactors.constant(1.0)
+        self.leg_overhead = leg_overhead
         edges = [
-            e
-            for e in net.getEdges(withInternal=False)
-            if e.getFunction() == "" and e.allows(VEHICLE_CLASS)
+            e for e in net.getEdges(withInternal=False) if e.getFunction() == "" and e.allows(VEHICLE_CLASS)
         ]
         if not edges:
             raise NetworkError(f"network file {net_file} has no edges that passenger cars may use")
@@ -152,9 +157,13 @@ class SumoNetwork:
                 if j is None:
                     continue
                 for conn in conns:
-                    if not (conn.getFromLane().allows(VEHICLE_CLASS) and conn.getToLane().allows(VEHICLE_CLASS)):
+                    if not (
+                        conn.getFromLane().allows(VEHICLE_CLASS) and conn.getToLane().allows(VEHICLE_CLASS)
+                    ):
                         continue
                     it, il = _internal_time_length(net, conn)
+                    if conn.getState() in MINOR_LINK_STATES:
+                        it += minor_link_penalty
                     cand = (it + self.free_time[j], il + self.length[j])
                     if (i, j) not in best or cand[0] < best[(i, j)][0]:
                         best[(i, j)] = cand
@@ -166,7 +175,18 @@ class SumoNetwork:
         n = len(edges)
         self._g_time = sp.csr_matrix((times, (rows, cols)), shape=(n, n))
         self._g_dist = sp.csr_matrix((dists, (rows, cols)), shape=(n, n))
-        self._successors = [self._g_time.indices[self._g_time.indptr[i] : self._g_time.indptr[i + 1]] for i in range(n)]
+        self._successors = [
+            self._g_time.indices[self._g_time.indptr[i] : self._g_time.indptr[i + 1]] for i in range(n)
+        ]
+        _, labels = csgraph.connected_components(self._g_time, directed=True, connection="strong")
+        if labels.max() > 0:
+            biggest = np.bincount(labels).argmax()
+            outside = [self.edge_ids[k] for k in np.nonzero(labels != biggest)[0][:5]]
+            raise NetworkError(
+                f"network file {net_file}: {int((labels != biggest).sum())} passenger edges lie outside the "
+                f"largest strongly connected component (e.g. {', '.join(outside)}), so some trips would "
+                "be impossible; rebuild it with `prebook-sumo build-net`, which keeps only that component"
+            )
         self._rows: dict[int, _Row] = {}
         self._loop: dict[int, tuple[float, float, int]] = {}
         if precompute is None:
@@ -176,7 +196,12 @@ class SumoNetwork:
 
     # -- queries ---------------------------------------------------------------------
     def travel_time(self, a: Position, b: Position, t: float = 0.0) -> float:
-        return self.free_flow_time(a, b) * self.factors.at(t)
+        """Expected driving time from ``a`` (standing) to ``b`` (standing), departing at
+        ``t``: free-flow time times the factor of the hour, plus ``leg_overhead`` (the
+        time a standing start and a stop cost SUMO's car-following model)."""
+        if a == b:
+            return 0.0
+        return self.free_flow_time(a, b) * self.factors.at(t) + self.leg_overhead
 
     def free_flow_time(self, a: Position, b: Position) -> float:
         return self._between(a, b)[0]
@@ -197,6 +222,9 @@ class SumoNetwork:
     def edge_length(self, edge: EdgeId) -> float:
         return float(self.length[self._idx(edge)])
 
+    def edge_speed(self, edge: EdgeId) -> float:
+        return float(self.speed[self._idx(edge)])
+
     def has_edge(self, edge: EdgeId) -> bool:
         return edge in self.index
 
@@ -212,9 +240,7 @@ class SumoNetwork:
         try:
             return self.index[edge]
         except KeyError:
-            raise NetworkError(
-                f"edge {edge!r} is not a passenger-car edge of {self.net_file}"
-            ) from None
+            raise NetworkError(f"edge {edge!r} is not a passenger-car edge of {self.net_file}") from None
 
     def _between(self, a: Position, b: Position) -> tuple[float, float]:
         i, j = self._idx(a.edge), self._idx(b.edge)

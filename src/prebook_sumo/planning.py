@@ -59,7 +59,9 @@ class OnlineDecision:
 
 
 class OnlineAssigner(Protocol):
-    def __call__(self, problem: OnlineProblem, oracle: NetworkOracle, params: ServiceParams) -> OnlineDecision: ...
+    def __call__(
+        self, problem: OnlineProblem, oracle: NetworkOracle, params: ServiceParams
+    ) -> OnlineDecision: ...
 
 
 @dataclass(frozen=True)

@@ -24,7 +24,7 @@ end constraint counts in the distance.
 from __future__ import annotations
 
 from collections.abc import Iterator, Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from prebook_sumo.model import (
     Position,
@@ -43,14 +43,15 @@ TIME_EPS = 1e-6
 
 
 def make_trip(request: Request, oracle: NetworkOracle, params: ServiceParams) -> TripSpec:
-    """Derive a request's limits from its direct trip (departing at ``t_e``)."""
+    """Derive a request's limits from its direct trip (departing at ``t_e``), less the
+    planning buffer."""
     direct_time = oracle.travel_time(request.origin, request.destination, request.earliest_pickup)
     return TripSpec(
         request=request,
         direct_time=direct_time,
         direct_distance=oracle.distance(request.origin, request.destination),
-        latest_pickup=request.earliest_pickup + params.max_wait,
-        max_ride_time=(1.0 + params.max_detour) * direct_time + params.boarding_time,
+        latest_pickup=request.earliest_pickup + params.max_wait - params.planning_buffer,
+        max_ride_time=(1.0 + params.max_detour) * direct_time + params.boarding_time - params.planning_buffer,
     )
 
 
@@ -90,8 +91,14 @@ def evaluate(
     params: ServiceParams,
     *,
     with_timings: bool = False,
+    relaxed: bool = False,
 ) -> Evaluation:
-    """Check a schedule from the vehicle's state and compute its objective."""
+    """Check a schedule from the vehicle's state and compute its objective.
+
+    ``relaxed=True`` ignores the time limits (latest pick-up, ride time, end constraint)
+    and checks only structure and capacity: used to measure how late an already accepted
+    plan has become under real traffic (see :func:`relax_to_plan`).
+    """
     pos, t = vehicle.position, vehicle.time
     pickup_time = {ob.request_id: ob.pickup_time for ob in vehicle.onboard}
     load = len(pickup_time)
@@ -112,7 +119,7 @@ def evaluate(
             if stop.request_id in pickup_time or stop.request_id in picked:
                 return Evaluation(False, f"request {stop.request_id} picked up twice")
             start = max(arrival, trip.earliest_pickup)
-            if start > trip.latest_pickup + TIME_EPS:
+            if start > trip.latest_pickup + TIME_EPS and not relaxed:
                 return Evaluation(False, f"request {stop.request_id} picked up after its latest pick-up")
             picked.add(stop.request_id)
             pickup_time[stop.request_id] = start
@@ -124,7 +131,7 @@ def evaluate(
             p = pickup_time.pop(stop.request_id, None)
             if p is None:
                 return Evaluation(False, f"request {stop.request_id} dropped off before pick-up")
-            if start - p > trip.max_ride_time + TIME_EPS:
+            if start - p > trip.max_ride_time + TIME_EPS and not relaxed:
                 return Evaluation(False, f"request {stop.request_id} rides longer than allowed")
             load -= 1
             dropped.append(stop.request_id)
@@ -138,13 +145,11 @@ def evaluate(
     end = vehicle.end_constraint
     if end is not None:
         arrival = t + oracle.travel_time(pos, end.position, t)
-        if arrival > end.latest_arrival + TIME_EPS:
+        if arrival > end.latest_arrival + TIME_EPS and not relaxed:
             return Evaluation(False, f"vehicle {vehicle.id} misses its end constraint")
         distance += oracle.distance(pos, end.position)
     objective = (
-        params.c_dis_per_m * distance
-        + params.c_vot_per_s * lateness_sum
-        - params.penalty * len(dropped)
+        params.c_dis_per_m * distance + params.c_vot_per_s * lateness_sum - params.penalty * len(dropped)
     )
     return Evaluation(True, "", objective, distance, t, pos, tuple(timings), tuple(dropped))
 
@@ -191,3 +196,45 @@ def best_insertion(
         if ev.feasible and (best is None or ev.objective < best.evaluation.objective - 1e-9):
             best = Insertion(cand, ev, ev.objective - base_objective)
     return best
+
+
+def relax_to_plan(
+    vehicle: VehicleState,
+    stops: Sequence[Stop],
+    trips: Mapping[RequestId, TripSpec],
+    oracle: NetworkOracle,
+    params: ServiceParams,
+) -> tuple[VehicleState, dict[RequestId, TripSpec]]:
+    """Widen the limits of accepted requests just enough that the vehicle's current plan
+    is feasible again.
+
+    SUMO's travel times differ from the plan, so a plan accepted as feasible can become
+    late. Accepted customers are never dropped: the operator keeps serving them, and
+    planners must see the current plan as a feasible candidate. This returns the
+    vehicle (with a widened end constraint, if needed) and the TripSpecs whose latest
+    pick-up / max ride time were widened to what the current plan achieves; lateness is
+    counted in the KPIs from SUMO's real times, not here.
+    """
+    ev = evaluate(vehicle, stops, trips, oracle, params, with_timings=True, relaxed=True)
+    if not ev.feasible:  # structure/capacity broken: a bug upstream, not traffic
+        raise ValueError(f"plan of vehicle {vehicle.id} is structurally invalid: {ev.reason}")
+    widened: dict[RequestId, TripSpec] = {}
+    pickup_time = {ob.request_id: ob.pickup_time for ob in vehicle.onboard}
+    for stop, timing in zip(stops, ev.timings, strict=True):
+        trip = widened.get(stop.request_id, trips[stop.request_id])
+        if stop.kind is StopKind.PICKUP:
+            pickup_time[stop.request_id] = timing.service_start
+            if timing.service_start > trip.latest_pickup:
+                widened[stop.request_id] = replace(trip, latest_pickup=timing.service_start)
+        else:
+            ride = timing.service_start - pickup_time[stop.request_id]
+            if ride > trip.max_ride_time:
+                widened[stop.request_id] = replace(trip, max_ride_time=ride)
+    end = vehicle.end_constraint
+    if end is not None:
+        arrival = ev.end_time + oracle.travel_time(
+            ev.end_position or vehicle.position, end.position, ev.end_time
+        )
+        if arrival > end.latest_arrival:
+            vehicle = replace(vehicle, end_constraint=replace(end, latest_arrival=arrival))
+    return vehicle, widened

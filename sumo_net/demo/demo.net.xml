@@ -1,10 +1,10 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-12T11:03:20.737934+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-12T11:15:28.324354+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
-        <sumo-net-file value="sumo_net/demo/grid_twoway.net.xml"/>
+        <sumo-net-file value="sumo_net/demo/demo.net.xml"/>
     </input>
 
     <output>
@@ -19,7 +19,7 @@
     </processing>
 
     <edge_removal>
-        <remove-edges.input-file value="sumo_net/demo/removed_edges.txt"/>
+        <remove-edges.explicit value="A0B0,B30A30,H30I30,I0H0"/>
     </edge_removal>
 
     <junctions>
@@ -35,7 +35,7 @@
     <location netOffset="0.00,0.00" convBoundary="0.00,0.00,2000.00,2400.00" origBoundary="0.00,0.00,2000.00,2400.00" projParameter="!"/>
 
     <edge id=":A0_0" function="internal">
-        <lane id=":A0_0_0" index="0" speed="6.51" length="9.03" shape="7.20,1.60 4.75,1.95 3.00,3.00 1.95,4.75 1.60,7.20"/>
+        <lane id=":A0_0_0" index="0" speed="3.90" length="2.58" shape="3.20,1.60 2.50,1.70 2.00,2.00 1.70,2.50 1.60,3.20"/>
     </edge>
     <edge id=":A1_0" function="internal">
         <lane id=":A1_0_0" index="0" speed="6.51" length="9.03" shape="7.20,81.60 4.75,81.95 3.00,83.00 1.95,84.75 1.60,87.20"/>
@@ -182,7 +182,7 @@
         <lane id=":A3_1_0" index="0" speed="11.18" length="11.20" shape="1.60,236.00 1.60,247.20"/>
     </edge>
     <edge id=":A30_0" function="internal">
-        <lane id=":A30_0_0" index="0" speed="6.51" length="9.03" shape="1.60,2392.80 1.95,2395.25 3.00,2397.00 4.75,2398.05 7.20,2398.40"/>
+        <lane id=":A30_0_0" index="0" speed="3.90" length="2.58" shape="1.60,2396.80 1.70,2397.50 2.00,2398.00 2.50,2398.30 3.20,2398.40"/>
     </edge>
     <edge id=":A4_0" function="internal">
         <lane id=":A4_0_0" index="0" speed="6.51" length="9.03" shape="1.60,312.80 1.95,315.25 3.00,317.00 4.75,318.05 7.20,318.40"/>
@@ -228,9 +228,6 @@
     </edge>
     <edge id=":B0_2" function="internal">
         <lane id=":B0_2_0" index="0" speed="11.18" length="11.20" shape="254.00,1.60 242.80,1.60"/>
-    </edge>
-    <edge id=":B0_3" function="internal">
-        <lane id=":B0_3_0" index="0" speed="11.18" length="11.20" shape="242.80,-1.60 254.00,-1.60"/>
     </edge>
     <edge id=":B1_0" function="internal">
         <lane id=":B1_0_0" index="0" speed="6.51" length="9.03" shape="248.40,87.20 248.05,84.75 247.00,83.00 245.25,81.95 242.80,81.60"/>
@@ -596,19 +593,16 @@
         <lane id=":B3_4_0" index="0" speed="6.51" length="4.93" shape="250.15,240.41 249.80,240.20 248.75,238.45 248.40,236.00"/>
     </edge>
     <edge id=":B30_0" function="internal">
-        <lane id=":B30_0_0" index="0" speed="11.18" length="11.20" shape="254.00,2401.60 242.80,2401.60"/>
-    </edge>
-    <edge id=":B30_1" function="internal">
-        <lane id=":B30_1_0" index="0" speed="7.33" length="2.51" shape="254.00,2401.60 251.55,2401.05"/>
-    </edge>
-    <edge id=":B30_4" function="internal">
-        <lane id=":B30_4_0" index="0" speed="7.33" length="9.21" shape="251.55,2401.05 249.80,2399.40 248.75,2396.65 248.40,2392.80"/>
-    </edge>
-    <edge id=":B30_2" function="internal">
-        <lane id=":B30_2_0" index="0" speed="6.51" length="9.03" shape="242.80,2398.40 245.25,2398.05 247.00,2397.00 248.05,2395.25 248.40,2392.80"/>
+        <lane id=":B30_0_0" index="0" speed="7.33" length="2.51" shape="254.00,2401.60 251.55,2401.05"/>
     </edge>
     <edge id=":B30_3" function="internal">
-        <lane id=":B30_3_0" index="0" speed="11.18" length="11.20" shape="242.80,2398.40 254.00,2398.40"/>
+        <lane id=":B30_3_0" index="0" speed="7.33" length="9.21" shape="251.55,2401.05 249.80,2399.40 248.75,2396.65 248.40,2392.80"/>
+    </edge>
+    <edge id=":B30_1" function="internal">
+        <lane id=":B30_1_0" index="0" speed="6.51" length="9.03" shape="242.80,2398.40 245.25,2398.05 247.00,2397.00 248.05,2395.25 248.40,2392.80"/>
+    </edge>
+    <edge id=":B30_2" function="internal">
+        <lane id=":B30_2_0" index="0" speed="11.18" length="11.20" shape="242.80,2398.40 254.00,2398.40"/>
     </edge>
     <edge id=":B4_0" function="internal">
         <lane id=":B4_0_0" index="0" speed="11.18" length="11.20" shape="248.40,324.00 248.40,312.80"/>
@@ -3104,13 +3098,13 @@
         <lane id=":H0_0_0" index="0" speed="6.51" length="9.03" shape="1748.40,7.20 1748.05,4.75 1747.00,3.00 1745.25,1.95 1742.80,1.60"/>
     </edge>
     <edge id=":H0_1" function="internal">
-        <lane id=":H0_1_0" index="0" speed="7.33" length="11.73" shape="1748.40,7.20 1748.75,3.35 1749.80,0.60 1751.55,-1.05 1754.00,-1.60"/>
-    </edge>
-    <edge id=":H0_2" function="internal">
-        <lane id=":H0_2_0" index="0" speed="11.18" length="11.20" shape="1754.00,1.60 1742.80,1.60"/>
+        <lane id=":H0_1_0" index="0" speed="7.33" length="7.39" shape="1748.40,7.20 1748.75,3.35 1749.80,0.60 1750.22,0.20"/>
     </edge>
     <edge id=":H0_3" function="internal">
-        <lane id=":H0_3_0" index="0" speed="11.18" length="11.20" shape="1742.80,-1.60 1754.00,-1.60"/>
+        <lane id=":H0_3_0" index="0" speed="7.33" length="4.34" shape="1750.22,0.20 1751.55,-1.05 1754.00,-1.60"/>
+    </edge>
+    <edge id=":H0_2" function="internal">
+        <lane id=":H0_2_0" index="0" speed="11.18" length="11.20" shape="1742.80,-1.60 1754.00,-1.60"/>
     </edge>
     <edge id=":H1_0" function="internal">
         <lane id=":H1_0_0" index="0" speed="6.51" length="9.03" shape="1748.40,87.20 1748.05,84.75 1747.00,83.00 1745.25,81.95 1742.80,81.60"/>
@@ -3479,16 +3473,13 @@
         <lane id=":H30_0_0" index="0" speed="11.18" length="11.20" shape="1754.00,2401.60 1742.80,2401.60"/>
     </edge>
     <edge id=":H30_1" function="internal">
-        <lane id=":H30_1_0" index="0" speed="7.33" length="2.51" shape="1754.00,2401.60 1751.55,2401.05"/>
+        <lane id=":H30_1_0" index="0" speed="7.33" length="7.46" shape="1754.00,2401.60 1751.55,2401.05 1749.80,2399.40 1748.89,2397.02"/>
     </edge>
-    <edge id=":H30_4" function="internal">
-        <lane id=":H30_4_0" index="0" speed="7.33" length="9.21" shape="1751.55,2401.05 1749.80,2399.40 1748.75,2396.65 1748.40,2392.80"/>
+    <edge id=":H30_3" function="internal">
+        <lane id=":H30_3_0" index="0" speed="7.33" length="4.26" shape="1748.89,2397.02 1748.75,2396.65 1748.40,2392.80"/>
     </edge>
     <edge id=":H30_2" function="internal">
         <lane id=":H30_2_0" index="0" speed="6.51" length="9.03" shape="1742.80,2398.40 1745.25,2398.05 1747.00,2397.00 1748.05,2395.25 1748.40,2392.80"/>
-    </edge>
-    <edge id=":H30_3" function="internal">
-        <lane id=":H30_3_0" index="0" speed="11.18" length="11.20" shape="1742.80,2398.40 1754.00,2398.40"/>
     </edge>
     <edge id=":H4_0" function="internal">
         <lane id=":H4_0_0" index="0" speed="11.18" length="11.20" shape="1748.40,324.00 1748.40,312.80"/>
@@ -3581,7 +3572,7 @@
         <lane id=":H9_4_0" index="0" speed="6.51" length="4.93" shape="1750.15,720.41 1749.80,720.20 1748.75,718.45 1748.40,716.00"/>
     </edge>
     <edge id=":I0_0" function="internal">
-        <lane id=":I0_0_0" index="0" speed="6.08" length="7.76" shape="1998.50,-1.60 1999.86,-1.21 2000.82,-0.02 2001.41,1.94 2001.60,4.70"/>
+        <lane id=":I0_0_0" index="0" speed="3.90" length="2.58" shape="2000.00,-1.60 2000.70,-1.50 2001.20,-1.20 2001.50,-0.70 2001.60,0.00"/>
     </edge>
     <edge id=":I1_0" function="internal">
         <lane id=":I1_0_0" index="0" speed="11.18" length="11.20" shape="2001.60,76.00 2001.60,87.20"/>
@@ -3761,7 +3752,7 @@
         <lane id=":I3_1_0" index="0" speed="6.51" length="9.03" shape="2001.60,236.00 2001.25,238.45 2000.20,240.20 1998.45,241.25 1996.00,241.60"/>
     </edge>
     <edge id=":I30_0" function="internal">
-        <lane id=":I30_0_0" index="0" speed="6.08" length="7.76" shape="2001.60,2395.30 2001.41,2398.06 2000.82,2400.03 1999.86,2401.21 1998.50,2401.60"/>
+        <lane id=":I30_0_0" index="0" speed="3.90" length="2.58" shape="2001.60,2400.00 2001.50,2400.70 2001.20,2401.20 2000.70,2401.50 2000.00,2401.60"/>
     </edge>
     <edge id=":I4_0" function="internal">
         <lane id=":I4_0_0" index="0" speed="11.18" length="11.20" shape="2001.60,312.80 2001.60,324.00"/>
@@ -3810,10 +3801,7 @@
     </edge>
 
     <edge id="A0A1" from="A0" to="A1" priority="-1">
-        <lane id="A0A1_0" index="0" speed="11.18" length="68.80" shape="1.60,7.20 1.60,76.00"/>
-    </edge>
-    <edge id="A0B0" from="A0" to="B0" priority="-1">
-        <lane id="A0B0_0" index="0" speed="11.18" length="235.60" shape="7.20,-1.60 242.80,-1.60"/>
+        <lane id="A0A1_0" index="0" speed="11.18" length="72.80" shape="1.60,3.20 1.60,76.00"/>
     </edge>
     <edge id="A10A11" from="A10" to="A11" priority="-1">
         <lane id="A10A11_0" index="0" speed="11.18" length="68.80" shape="1.60,807.20 1.60,876.00"/>
@@ -3906,7 +3894,7 @@
         <lane id="A28B28_0" index="0" speed="11.18" length="235.60" shape="7.20,2238.40 242.80,2238.40"/>
     </edge>
     <edge id="A29A30" from="A29" to="A30" priority="-1">
-        <lane id="A29A30_0" index="0" speed="11.18" length="65.60" shape="1.60,2327.20 1.60,2392.80"/>
+        <lane id="A29A30_0" index="0" speed="11.18" length="69.60" shape="1.60,2327.20 1.60,2396.80"/>
     </edge>
     <edge id="A2A3" from="A2" to="A3" priority="-1">
         <lane id="A2A3_0" index="0" speed="11.18" length="72.00" shape="1.60,164.00 1.60,236.00"/>
@@ -3915,7 +3903,7 @@
         <lane id="A2B2_0" index="0" speed="11.18" length="235.60" shape="7.20,158.40 242.80,158.40"/>
     </edge>
     <edge id="A30B30" from="A30" to="B30" priority="-1">
-        <lane id="A30B30_0" index="0" speed="11.18" length="235.60" shape="7.20,2398.40 242.80,2398.40"/>
+        <lane id="A30B30_0" index="0" speed="11.18" length="239.60" shape="3.20,2398.40 242.80,2398.40"/>
     </edge>
     <edge id="A3A4" from="A3" to="A4" priority="-1">
         <lane id="A3A4_0" index="0" speed="11.18" length="65.60" shape="1.60,247.20 1.60,312.80"/>
@@ -3948,7 +3936,7 @@
         <lane id="A9A10_0" index="0" speed="11.18" length="65.60" shape="1.60,727.20 1.60,792.80"/>
     </edge>
     <edge id="B0A0" from="B0" to="A0" priority="-1">
-        <lane id="B0A0_0" index="0" speed="11.18" length="235.60" shape="242.80,1.60 7.20,1.60"/>
+        <lane id="B0A0_0" index="0" speed="11.18" length="239.60" shape="242.80,1.60 3.20,1.60"/>
     </edge>
     <edge id="B0C0" from="B0" to="C0" priority="-1">
         <lane id="B0C0_0" index="0" speed="11.18" length="242.00" shape="254.00,-1.60 496.00,-1.60"/>
@@ -4090,9 +4078,6 @@
     </edge>
     <edge id="B2C2" from="B2" to="C2" priority="-1">
         <lane id="B2C2_0" index="0" speed="11.18" length="242.00" shape="254.00,158.40 496.00,158.40"/>
-    </edge>
-    <edge id="B30A30" from="B30" to="A30" priority="-1">
-        <lane id="B30A30_0" index="0" speed="11.18" length="235.60" shape="242.80,2401.60 7.20,2401.60"/>
     </edge>
     <edge id="B30B29" from="B30" to="B29" priority="-1">
         <lane id="B30B29_0" index="0" speed="11.18" length="65.60" shape="248.40,2392.80 248.40,2327.20"/>
@@ -5121,7 +5106,7 @@
         <lane id="H0G0_0" index="0" speed="11.18" length="235.60" shape="1742.80,1.60 1507.20,1.60"/>
     </edge>
     <edge id="H0I0" from="H0" to="I0" priority="-1">
-        <lane id="H0I0_0" index="0" speed="11.18" length="244.50" shape="1754.00,-1.60 1998.50,-1.60"/>
+        <lane id="H0I0_0" index="0" speed="11.18" length="246.00" shape="1754.00,-1.60 2000.00,-1.60"/>
     </edge>
     <edge id="H10G10" from="H10" to="G10" priority="-1">
         <lane id="H10G10_0" index="0" speed="11.18" length="235.60" shape="1742.80,801.60 1507.20,801.60"/>
@@ -5267,9 +5252,6 @@
     <edge id="H30H29" from="H30" to="H29" priority="-1">
         <lane id="H30H29_0" index="0" speed="11.18" length="65.60" shape="1748.40,2392.80 1748.40,2327.20"/>
     </edge>
-    <edge id="H30I30" from="H30" to="I30" priority="-1">
-        <lane id="H30I30_0" index="0" speed="11.18" length="244.50" shape="1754.00,2398.40 1998.50,2398.40"/>
-    </edge>
     <edge id="H3G3" from="H3" to="G3" priority="-1">
         <lane id="H3G3_0" index="0" speed="11.18" length="235.60" shape="1742.80,241.60 1507.20,241.60"/>
     </edge>
@@ -5312,11 +5294,8 @@
     <edge id="H9H8" from="H9" to="H8" priority="-1">
         <lane id="H9H8_0" index="0" speed="11.18" length="72.00" shape="1748.40,716.00 1748.40,644.00"/>
     </edge>
-    <edge id="I0H0" from="I0" to="H0" priority="-1">
-        <lane id="I0H0_0" index="0" speed="11.18" length="244.50" shape="1998.50,1.60 1754.00,1.60"/>
-    </edge>
     <edge id="I0I1" from="I0" to="I1" priority="-1">
-        <lane id="I0I1_0" index="0" speed="11.18" length="71.30" shape="2001.60,4.70 2001.60,76.00"/>
+        <lane id="I0I1_0" index="0" speed="11.18" length="76.00" shape="2001.60,0.00 2001.60,76.00"/>
     </edge>
     <edge id="I10H10" from="I10" to="H10" priority="-1">
         <lane id="I10H10_0" index="0" speed="11.18" length="244.50" shape="1998.50,801.60 1754.00,801.60"/>
@@ -5418,13 +5397,13 @@
         <lane id="I29H29_0" index="0" speed="11.18" length="242.00" shape="1996.00,2321.60 1754.00,2321.60"/>
     </edge>
     <edge id="I29I30" from="I29" to="I30" priority="-1">
-        <lane id="I29I30_0" index="0" speed="11.18" length="68.10" shape="2001.60,2327.20 2001.60,2395.30"/>
+        <lane id="I29I30_0" index="0" speed="11.18" length="72.80" shape="2001.60,2327.20 2001.60,2400.00"/>
     </edge>
     <edge id="I2I3" from="I2" to="I3" priority="-1">
         <lane id="I2I3_0" index="0" speed="11.18" length="72.00" shape="2001.60,164.00 2001.60,236.00"/>
     </edge>
     <edge id="I30H30" from="I30" to="H30" priority="-1">
-        <lane id="I30H30_0" index="0" speed="11.18" length="244.50" shape="1998.50,2401.60 1754.00,2401.60"/>
+        <lane id="I30H30_0" index="0" speed="11.18" length="246.00" shape="2000.00,2401.60 1754.00,2401.60"/>
     </edge>
     <edge id="I3H3" from="I3" to="H3" priority="-1">
         <lane id="I3H3_0" index="0" speed="11.18" length="242.00" shape="1996.00,241.60 1754.00,241.60"/>
@@ -5460,7 +5439,7 @@
         <lane id="I9I10_0" index="0" speed="11.18" length="68.10" shape="2001.60,727.20 2001.60,795.30"/>
     </edge>
 
-    <junction id="A0" type="priority" x="0.00" y="0.00" incLanes="B0A0_0" intLanes=":A0_0_0" shape="0.00,7.20 3.20,7.20 3.64,4.98 4.20,4.20 4.98,3.64 5.98,3.31 7.20,3.20 7.20,-3.20 5.00,-2.91 3.20,-2.04 1.80,-0.60 0.80,1.42 0.20,4.02">
+    <junction id="A0" type="priority" x="0.00" y="0.00" incLanes="B0A0_0" intLanes=":A0_0_0" shape="0.00,3.20 3.20,3.20 3.20,0.00 1.42,0.36 0.80,0.80 0.36,1.42 0.09,2.22">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
     <junction id="A1" type="priority" x="0.00" y="80.00" incLanes="B1A1_0 A0A1_0" intLanes=":A1_0_0 :A1_1_0" shape="0.00,87.20 3.20,87.20 3.64,84.98 4.20,84.20 4.98,83.64 5.98,83.31 7.20,83.20 7.20,80.00 4.98,79.56 4.20,79.00 3.64,78.22 3.31,77.22 3.20,76.00 0.00,76.00">
@@ -5557,7 +5536,7 @@
         <request index="0" response="00" foes="10" cont="0"/>
         <request index="1" response="01" foes="01" cont="0"/>
     </junction>
-    <junction id="A30" type="priority" x="0.00" y="2400.00" incLanes="B30A30_0 A29A30_0" intLanes=":A30_0_0" shape="7.20,2403.20 7.20,2396.80 4.98,2396.36 4.20,2395.80 3.64,2395.02 3.31,2394.02 3.20,2392.80 0.00,2392.80 0.20,2395.98 0.80,2398.58 1.80,2400.60 3.20,2402.04 5.00,2402.91">
+    <junction id="A30" type="priority" x="0.00" y="2400.00" incLanes="A29A30_0" intLanes=":A30_0_0" shape="3.20,2400.00 3.20,2396.80 0.00,2396.80 0.36,2398.58 0.80,2399.20 1.42,2399.64 2.22,2399.91">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
     <junction id="A4" type="priority" x="0.00" y="320.00" incLanes="A3A4_0" intLanes=":A4_0_0 :A4_1_0" shape="0.00,324.00 3.20,324.00 3.64,321.78 4.20,321.00 4.98,320.44 5.98,320.11 7.20,320.00 7.20,316.80 4.98,316.36 4.20,315.80 3.64,315.02 3.31,314.02 3.20,312.80 0.00,312.80">
@@ -5584,11 +5563,10 @@
         <request index="0" response="00" foes="10" cont="0"/>
         <request index="1" response="01" foes="01" cont="0"/>
     </junction>
-    <junction id="B0" type="priority" x="250.00" y="0.00" incLanes="B1B0_0 C0B0_0 A0B0_0" intLanes=":B0_0_0 :B0_1_0 :B0_2_0 :B0_3_0" shape="246.80,7.20 250.00,7.20 250.44,4.98 251.00,4.20 251.78,3.64 252.78,3.31 254.00,3.20 254.00,-3.20 242.80,-3.20 242.80,3.20 245.02,3.64 245.80,4.20 246.36,4.98 246.69,5.98">
-        <request index="0" response="0100" foes="0100" cont="0"/>
-        <request index="1" response="1100" foes="1100" cont="0"/>
-        <request index="2" response="0000" foes="0011" cont="0"/>
-        <request index="3" response="0000" foes="0010" cont="0"/>
+    <junction id="B0" type="priority" x="250.00" y="0.00" incLanes="B1B0_0 C0B0_0" intLanes=":B0_0_0 :B0_1_0 :B0_2_0" shape="246.80,7.20 250.00,7.20 250.44,4.98 251.00,4.20 251.78,3.64 252.78,3.31 254.00,3.20 254.00,-3.20 251.55,-2.96 249.80,-2.37 247.00,-0.83 245.25,-0.24 242.80,0.00 242.80,3.20 245.02,3.64 245.80,4.20 246.36,4.98 246.69,5.98">
+        <request index="0" response="000" foes="100" cont="0"/>
+        <request index="1" response="000" foes="100" cont="0"/>
+        <request index="2" response="011" foes="011" cont="0"/>
     </junction>
     <junction id="B1" type="priority" x="250.00" y="80.00" incLanes="B2B1_0 C1B1_0" intLanes=":B1_0_0 :B1_1_0 :B1_2_0 :B1_4_0" shape="246.80,87.20 250.00,87.20 250.44,84.98 251.00,84.20 251.78,83.64 252.78,83.31 254.00,83.20 254.00,80.00 251.78,79.56 251.00,79.00 250.44,78.22 250.11,77.22 250.00,76.00 246.80,76.00 246.36,78.22 245.80,79.00 245.02,79.56 244.02,79.89 242.80,80.00 242.80,83.20 245.02,83.64 245.80,84.20 246.36,84.98 246.69,85.98">
         <request index="0" response="0000" foes="0100" cont="0"/>
@@ -5734,11 +5712,10 @@
         <request index="2" response="0011" foes="0011" cont="0"/>
         <request index="3" response="0010" foes="0010" cont="1"/>
     </junction>
-    <junction id="B30" type="priority" x="250.00" y="2400.00" incLanes="C30B30_0 A30B30_0" intLanes=":B30_0_0 :B30_4_0 :B30_2_0 :B30_3_0" shape="254.00,2403.20 254.00,2396.80 251.78,2396.36 251.00,2395.80 250.44,2395.02 250.11,2394.02 250.00,2392.80 246.80,2392.80 246.36,2395.02 245.80,2395.80 245.02,2396.36 244.02,2396.69 242.80,2396.80 242.80,2403.20">
-        <request index="0" response="0000" foes="0000" cont="0"/>
-        <request index="1" response="1100" foes="1100" cont="1"/>
-        <request index="2" response="0000" foes="0010" cont="0"/>
-        <request index="3" response="0000" foes="0010" cont="0"/>
+    <junction id="B30" type="priority" x="250.00" y="2400.00" incLanes="C30B30_0 A30B30_0" intLanes=":B30_3_0 :B30_1_0 :B30_2_0" shape="254.00,2403.20 254.00,2396.80 251.78,2396.36 251.00,2395.80 250.44,2395.02 250.11,2394.02 250.00,2392.80 246.80,2392.80 246.36,2395.02 245.80,2395.80 245.02,2396.36 244.02,2396.69 242.80,2396.80 242.80,2400.00 245.25,2400.24 247.00,2400.83 249.80,2402.37 251.55,2402.96">
+        <request index="0" response="110" foes="110" cont="1"/>
+        <request index="1" response="000" foes="001" cont="0"/>
+        <request index="2" response="000" foes="001" cont="0"/>
     </junction>
     <junction id="B4" type="priority" x="250.00" y="320.00" incLanes="B5B4_0 A4B4_0" intLanes=":B4_0_0 :B4_4_0 :B4_2_0 :B4_3_0" shape="246.80,324.00 250.00,324.00 250.44,321.78 251.00,321.00 251.78,320.44 252.78,320.11 254.00,320.00 254.00,316.80 251.78,316.36 251.00,315.80 250.44,315.02 250.11,314.02 250.00,312.80 246.80,312.80 246.36,315.02 245.80,315.80 245.02,316.36 244.02,316.69 242.80,316.80 242.80,320.00 245.02,320.44 245.80,321.00 246.36,321.78 246.69,322.78">
         <request index="0" response="1100" foes="1100" cont="0"/>
@@ -6736,11 +6713,10 @@
         <request index="2" response="0011" foes="0011" cont="0"/>
         <request index="3" response="0010" foes="0010" cont="1"/>
     </junction>
-    <junction id="H0" type="priority" x="1750.00" y="0.00" incLanes="H1H0_0 I0H0_0 G0H0_0" intLanes=":H0_0_0 :H0_1_0 :H0_2_0 :H0_3_0" shape="1746.80,7.20 1750.00,7.20 1750.44,4.98 1751.00,4.20 1751.78,3.64 1752.78,3.31 1754.00,3.20 1754.00,-3.20 1742.80,-3.20 1742.80,3.20 1745.02,3.64 1745.80,4.20 1746.36,4.98 1746.69,5.98">
-        <request index="0" response="0100" foes="0100" cont="0"/>
-        <request index="1" response="1100" foes="1100" cont="0"/>
-        <request index="2" response="0000" foes="0011" cont="0"/>
-        <request index="3" response="0000" foes="0010" cont="0"/>
+    <junction id="H0" type="priority" x="1750.00" y="0.00" incLanes="H1H0_0 G0H0_0" intLanes=":H0_0_0 :H0_3_0 :H0_2_0" shape="1746.80,7.20 1750.00,7.20 1750.11,5.00 1750.44,3.20 1751.00,1.80 1751.78,0.80 1752.78,0.20 1754.00,0.00 1754.00,-3.20 1742.80,-3.20 1742.80,3.20 1745.02,3.64 1745.80,4.20 1746.36,4.98 1746.69,5.98">
+        <request index="0" response="000" foes="000" cont="0"/>
+        <request index="1" response="100" foes="100" cont="1"/>
+        <request index="2" response="000" foes="010" cont="0"/>
     </junction>
     <junction id="H1" type="priority" x="1750.00" y="80.00" incLanes="H2H1_0 I1H1_0" intLanes=":H1_0_0 :H1_1_0 :H1_2_0 :H1_4_0" shape="1746.80,87.20 1750.00,87.20 1750.44,84.98 1751.00,84.20 1751.78,83.64 1752.78,83.31 1754.00,83.20 1754.00,80.00 1751.78,79.56 1751.00,79.00 1750.44,78.22 1750.11,77.22 1750.00,76.00 1746.80,76.00 1746.36,78.22 1745.80,79.00 1745.02,79.56 1744.02,79.89 1742.80,80.00 1742.80,83.20 1745.02,83.64 1745.80,84.20 1746.36,84.98 1746.69,85.98">
         <request index="0" response="0000" foes="0100" cont="0"/>
@@ -6886,11 +6862,10 @@
         <request index="2" response="0011" foes="0011" cont="0"/>
         <request index="3" response="0010" foes="0010" cont="1"/>
     </junction>
-    <junction id="H30" type="priority" x="1750.00" y="2400.00" incLanes="I30H30_0 G30H30_0" intLanes=":H30_0_0 :H30_4_0 :H30_2_0 :H30_3_0" shape="1754.00,2403.20 1754.00,2396.80 1751.78,2396.36 1751.00,2395.80 1750.44,2395.02 1750.11,2394.02 1750.00,2392.80 1746.80,2392.80 1746.36,2395.02 1745.80,2395.80 1745.02,2396.36 1744.02,2396.69 1742.80,2396.80 1742.80,2403.20">
-        <request index="0" response="0000" foes="0000" cont="0"/>
-        <request index="1" response="1100" foes="1100" cont="1"/>
-        <request index="2" response="0000" foes="0010" cont="0"/>
-        <request index="3" response="0000" foes="0010" cont="0"/>
+    <junction id="H30" type="priority" x="1750.00" y="2400.00" incLanes="I30H30_0 G30H30_0" intLanes=":H30_0_0 :H30_3_0 :H30_2_0" shape="1754.00,2403.20 1754.00,2400.00 1751.78,2399.20 1751.00,2398.20 1750.44,2396.80 1750.11,2395.00 1750.00,2392.80 1746.80,2392.80 1746.36,2395.02 1745.80,2395.80 1745.02,2396.36 1744.02,2396.69 1742.80,2396.80 1742.80,2403.20">
+        <request index="0" response="000" foes="000" cont="0"/>
+        <request index="1" response="100" foes="100" cont="1"/>
+        <request index="2" response="000" foes="010" cont="0"/>
     </junction>
     <junction id="H4" type="priority" x="1750.00" y="320.00" incLanes="H5H4_0 G4H4_0" intLanes=":H4_0_0 :H4_4_0 :H4_2_0 :H4_3_0" shape="1746.80,324.00 1750.00,324.00 1750.44,321.78 1751.00,321.00 1751.78,320.44 1752.78,320.11 1754.00,320.00 1754.00,316.80 1751.78,316.36 1751.00,315.80 1750.44,315.02 1750.11,314.02 1750.00,312.80 1746.80,312.80 1746.36,315.02 1745.80,315.80 1745.02,316.36 1744.02,316.69 1742.80,316.80 1742.80,320.00 1745.02,320.44 1745.80,321.00 1746.36,321.78 1746.69,322.78">
         <request index="0" response="1100" foes="1100" cont="0"/>
@@ -6928,7 +6903,7 @@
         <request index="2" response="0011" foes="0011" cont="0"/>
         <request index="3" response="0010" foes="0010" cont="1"/>
     </junction>
-    <junction id="I0" type="priority" x="2000.00" y="0.00" incLanes="H0I0_0" intLanes=":I0_0_0" shape="2000.00,4.70 2003.20,4.70 2003.07,2.29 2002.68,0.31 2002.02,-1.23 2001.11,-2.32 1999.94,-2.98 1998.50,-3.20 1998.50,3.20 1999.33,3.37 1999.62,3.58 1999.83,3.87 1999.96,4.24">
+    <junction id="I0" type="priority" x="2000.00" y="0.00" incLanes="H0I0_0" intLanes=":I0_0_0" shape="2000.00,0.00 2003.20,0.00 2002.84,-1.78 2002.40,-2.40 2001.78,-2.84 2000.98,-3.11 2000.00,-3.20">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
     <junction id="I1" type="priority" x="2000.00" y="80.00" incLanes="I0I1_0" intLanes=":I1_0_0 :I1_1_0" shape="2000.00,87.20 2003.20,87.20 2003.20,76.00 2000.00,76.00 1999.56,78.22 1999.00,79.00 1998.22,79.56 1997.22,79.89 1996.00,80.00 1996.00,83.20 1998.22,83.64 1999.00,84.20 1999.56,84.98 1999.89,85.98">
@@ -7025,7 +7000,7 @@
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="I30" type="priority" x="2000.00" y="2400.00" incLanes="I29I30_0 H30I30_0" intLanes=":I30_0_0" shape="2003.20,2395.30 2000.00,2395.30 1999.83,2396.13 1999.62,2396.43 1999.33,2396.63 1998.96,2396.76 1998.50,2396.80 1998.50,2403.20 2001.11,2402.32 2002.02,2401.22 2002.68,2399.69 2003.07,2397.71">
+    <junction id="I30" type="priority" x="2000.00" y="2400.00" incLanes="I29I30_0" intLanes=":I30_0_0" shape="2003.20,2400.00 2000.00,2400.00 2000.00,2403.20 2001.78,2402.84 2002.40,2402.40 2002.84,2401.78 2003.11,2400.98">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
     <junction id="I4" type="priority" x="2000.00" y="320.00" incLanes="I3I4_0 H4I4_0" intLanes=":I4_0_0 :I4_2_0" shape="2000.00,324.00 2003.20,324.00 2003.20,312.80 2000.00,312.80 1999.56,315.02 1999.00,315.80 1998.22,316.36 1997.22,316.69 1996.00,316.80 1996.00,320.00 1998.22,320.44 1999.00,321.00 1999.56,321.78 1999.89,322.78">
@@ -7076,7 +7051,7 @@
     <junction id=":B28_4_0" type="internal" x="249.59" y="2240.15" incLanes=":B28_1_0 A28B28_0" intLanes=":B28_3_0"/>
     <junction id=":B29_4_0" type="internal" x="250.15" y="2320.41" incLanes=":B29_3_0 B30B29_0" intLanes=":B29_1_0"/>
     <junction id=":B3_4_0" type="internal" x="250.15" y="240.41" incLanes=":B3_3_0 B4B3_0" intLanes=":B3_1_0"/>
-    <junction id=":B30_4_0" type="internal" x="251.55" y="2401.05" incLanes=":B30_1_0 A30B30_0" intLanes=":B30_2_0 :B30_3_0"/>
+    <junction id=":B30_3_0" type="internal" x="251.55" y="2401.05" incLanes=":B30_0_0 A30B30_0" intLanes=":B30_1_0 :B30_2_0"/>
     <junction id=":B4_4_0" type="internal" x="249.59" y="320.15" incLanes=":B4_1_0 A4B4_0" intLanes=":B4_3_0"/>
     <junction id=":B5_4_0" type="internal" x="250.15" y="400.41" incLanes=":B5_3_0 B6B5_0" intLanes=":B5_1_0"/>
     <junction id=":B6_4_0" type="internal" x="249.59" y="480.15" incLanes=":B6_1_0 A6B6_0" intLanes=":B6_3_0"/>
@@ -7233,6 +7208,7 @@
     <junction id=":G7_4_0" type="internal" x="1500.41" y="559.85" incLanes=":G7_3_0 H7G7_0" intLanes=":G7_1_0"/>
     <junction id=":G8_4_0" type="internal" x="1499.85" y="639.59" incLanes=":G8_3_0 G7G8_0" intLanes=":G8_1_0"/>
     <junction id=":G9_4_0" type="internal" x="1500.41" y="719.85" incLanes=":G9_3_0 H9G9_0" intLanes=":G9_1_0"/>
+    <junction id=":H0_3_0" type="internal" x="1750.22" y="0.20" incLanes=":H0_1_0 G0H0_0" intLanes=":H0_2_0"/>
     <junction id=":H1_4_0" type="internal" x="1750.15" y="80.41" incLanes=":H1_3_0 H2H1_0" intLanes=":H1_1_0"/>
     <junction id=":H10_7_0" type="internal" x="1751.55" y="801.05" incLanes=":H10_4_0 G10H10_0" intLanes=":H10_1_0 :H10_2_0 :H10_5_0 :H10_6_0"/>
     <junction id=":H11_4_0" type="internal" x="1750.15" y="880.41" incLanes=":H11_3_0 H12H11_0" intLanes=":H11_1_0"/>
@@ -7256,7 +7232,7 @@
     <junction id=":H28_4_0" type="internal" x="1749.59" y="2240.15" incLanes=":H28_1_0 G28H28_0" intLanes=":H28_3_0"/>
     <junction id=":H29_4_0" type="internal" x="1750.15" y="2320.41" incLanes=":H29_3_0 H30H29_0" intLanes=":H29_1_0"/>
     <junction id=":H3_4_0" type="internal" x="1750.15" y="240.41" incLanes=":H3_3_0 H4H3_0" intLanes=":H3_1_0"/>
-    <junction id=":H30_4_0" type="internal" x="1751.55" y="2401.05" incLanes=":H30_1_0 G30H30_0" intLanes=":H30_2_0 :H30_3_0"/>
+    <junction id=":H30_3_0" type="internal" x="1748.89" y="2397.02" incLanes=":H30_1_0 G30H30_0" intLanes=":H30_2_0"/>
     <junction id=":H4_4_0" type="internal" x="1749.59" y="320.15" incLanes=":H4_1_0 G4H4_0" intLanes=":H4_3_0"/>
     <junction id=":H5_4_0" type="internal" x="1750.15" y="400.41" incLanes=":H5_3_0 H6H5_0" intLanes=":H5_1_0"/>
     <junction id=":H6_4_0" type="internal" x="1749.59" y="480.15" incLanes=":H6_1_0 G6H6_0" intLanes=":H6_3_0"/>
@@ -7279,7 +7255,6 @@
     <junction id=":I8_2_0" type="internal" x="1999.85" y="639.59" incLanes=":I8_1_0 I7I8_0" intLanes=":I8_0_0"/>
 
     <connection from="A0A1" to="A1A2" fromLane="0" toLane="0" via=":A1_1_0" dir="s" state="m"/>
-    <connection from="A0B0" to="B0C0" fromLane="0" toLane="0" via=":B0_3_0" dir="s" state="M"/>
     <connection from="A10A11" to="A11A12" fromLane="0" toLane="0" via=":A11_1_0" dir="s" state="m"/>
     <connection from="A10B10" to="B10B9" fromLane="0" toLane="0" via=":B10_5_0" dir="r" state="M"/>
     <connection from="A10B10" to="B10C10" fromLane="0" toLane="0" via=":B10_6_0" dir="s" state="M"/>
@@ -7334,8 +7309,8 @@
     <connection from="A2A3" to="A3A4" fromLane="0" toLane="0" via=":A3_1_0" dir="s" state="m"/>
     <connection from="A2B2" to="B2B1" fromLane="0" toLane="0" via=":B2_2_0" dir="r" state="M"/>
     <connection from="A2B2" to="B2C2" fromLane="0" toLane="0" via=":B2_3_0" dir="s" state="M"/>
-    <connection from="A30B30" to="B30B29" fromLane="0" toLane="0" via=":B30_2_0" dir="r" state="M"/>
-    <connection from="A30B30" to="B30C30" fromLane="0" toLane="0" via=":B30_3_0" dir="s" state="M"/>
+    <connection from="A30B30" to="B30B29" fromLane="0" toLane="0" via=":B30_1_0" dir="r" state="M"/>
+    <connection from="A30B30" to="B30C30" fromLane="0" toLane="0" via=":B30_2_0" dir="s" state="M"/>
     <connection from="A3A4" to="A4B4" fromLane="0" toLane="0" via=":A4_0_0" dir="r" state="M"/>
     <connection from="A3A4" to="A4A5" fromLane="0" toLane="0" via=":A4_1_0" dir="s" state="M"/>
     <connection from="A4A5" to="A5A6" fromLane="0" toLane="0" via=":A5_1_0" dir="s" state="m"/>
@@ -7394,8 +7369,8 @@
     <connection from="B19B18" to="B18B17" fromLane="0" toLane="0" via=":B18_0_0" dir="s" state="m"/>
     <connection from="B19B18" to="B18C18" fromLane="0" toLane="0" via=":B18_1_0" dir="l" state="m"/>
     <connection from="B1A1" to="A1A2" fromLane="0" toLane="0" via=":A1_0_0" dir="r" state="M"/>
-    <connection from="B1B0" to="B0A0" fromLane="0" toLane="0" via=":B0_0_0" dir="r" state="m"/>
-    <connection from="B1B0" to="B0C0" fromLane="0" toLane="0" via=":B0_1_0" dir="l" state="m"/>
+    <connection from="B1B0" to="B0A0" fromLane="0" toLane="0" via=":B0_0_0" dir="r" state="M"/>
+    <connection from="B1B0" to="B0C0" fromLane="0" toLane="0" via=":B0_1_0" dir="l" state="M"/>
     <connection from="B20A20" to="A20A21" fromLane="0" toLane="0" via=":A20_0_0" dir="r" state="M"/>
     <connection from="B20B19" to="B19A19" fromLane="0" toLane="0" via=":B19_0_0" dir="r" state="M"/>
     <connection from="B20B19" to="B19B18" fromLane="0" toLane="0" via=":B19_1_0" dir="s" state="M"/>
@@ -7464,7 +7439,7 @@
     <connection from="B9A9" to="A9A10" fromLane="0" toLane="0" via=":A9_0_0" dir="r" state="M"/>
     <connection from="B9B8" to="B8B7" fromLane="0" toLane="0" via=":B8_0_0" dir="s" state="m"/>
     <connection from="B9B8" to="B8C8" fromLane="0" toLane="0" via=":B8_1_0" dir="l" state="m"/>
-    <connection from="C0B0" to="B0A0" fromLane="0" toLane="0" via=":B0_2_0" dir="s" state="M"/>
+    <connection from="C0B0" to="B0A0" fromLane="0" toLane="0" via=":B0_2_0" dir="s" state="m"/>
     <connection from="C0C1" to="C1C2" fromLane="0" toLane="0" via=":C1_2_0" dir="s" state="m"/>
     <connection from="C0C1" to="C1B1" fromLane="0" toLane="0" via=":C1_3_0" dir="l" state="m"/>
     <connection from="C0D0" to="D0E0" fromLane="0" toLane="0" via=":D0_3_0" dir="s" state="M"/>
@@ -7561,8 +7536,7 @@
     <connection from="C2C3" to="C3B3" fromLane="0" toLane="0" via=":C3_3_0" dir="l" state="m"/>
     <connection from="C2D2" to="D2D1" fromLane="0" toLane="0" via=":D2_2_0" dir="r" state="M"/>
     <connection from="C2D2" to="D2E2" fromLane="0" toLane="0" via=":D2_3_0" dir="s" state="M"/>
-    <connection from="C30B30" to="B30A30" fromLane="0" toLane="0" via=":B30_0_0" dir="s" state="M"/>
-    <connection from="C30B30" to="B30B29" fromLane="0" toLane="0" via=":B30_1_0" dir="l" state="m"/>
+    <connection from="C30B30" to="B30B29" fromLane="0" toLane="0" via=":B30_0_0" dir="l" state="m"/>
     <connection from="C30D30" to="D30D29" fromLane="0" toLane="0" via=":D30_2_0" dir="r" state="M"/>
     <connection from="C30D30" to="D30E30" fromLane="0" toLane="0" via=":D30_3_0" dir="s" state="M"/>
     <connection from="C3B3" to="B3A3" fromLane="0" toLane="0" via=":B3_2_0" dir="s" state="m"/>
@@ -7987,7 +7961,7 @@
     <connection from="G0F0" to="F0E0" fromLane="0" toLane="0" via=":F0_2_0" dir="s" state="M"/>
     <connection from="G0G1" to="G1G2" fromLane="0" toLane="0" via=":G1_2_0" dir="s" state="m"/>
     <connection from="G0G1" to="G1F1" fromLane="0" toLane="0" via=":G1_3_0" dir="l" state="m"/>
-    <connection from="G0H0" to="H0I0" fromLane="0" toLane="0" via=":H0_3_0" dir="s" state="M"/>
+    <connection from="G0H0" to="H0I0" fromLane="0" toLane="0" via=":H0_2_0" dir="s" state="M"/>
     <connection from="G10F10" to="F10E10" fromLane="0" toLane="0" via=":F10_3_0" dir="s" state="M"/>
     <connection from="G10F10" to="F10F9" fromLane="0" toLane="0" via=":F10_4_0" dir="l" state="m"/>
     <connection from="G10G11" to="G11G12" fromLane="0" toLane="0" via=":G11_2_0" dir="s" state="m"/>
@@ -8084,7 +8058,6 @@
     <connection from="G30F30" to="F30E30" fromLane="0" toLane="0" via=":F30_0_0" dir="s" state="M"/>
     <connection from="G30F30" to="F30F29" fromLane="0" toLane="0" via=":F30_1_0" dir="l" state="m"/>
     <connection from="G30H30" to="H30H29" fromLane="0" toLane="0" via=":H30_2_0" dir="r" state="M"/>
-    <connection from="G30H30" to="H30I30" fromLane="0" toLane="0" via=":H30_3_0" dir="s" state="M"/>
     <connection from="G3F3" to="F3E3" fromLane="0" toLane="0" via=":F3_2_0" dir="s" state="m"/>
     <connection from="G3F3" to="F3F2" fromLane="0" toLane="0" via=":F3_3_0" dir="l" state="m"/>
     <connection from="G3G4" to="G4H4" fromLane="0" toLane="0" via=":G4_0_0" dir="r" state="M"/>
@@ -8157,7 +8130,7 @@
     <connection from="H19H18" to="H18I18" fromLane="0" toLane="0" via=":H18_1_0" dir="l" state="m"/>
     <connection from="H1G1" to="G1G2" fromLane="0" toLane="0" via=":G1_0_0" dir="r" state="M"/>
     <connection from="H1G1" to="G1F1" fromLane="0" toLane="0" via=":G1_1_0" dir="s" state="M"/>
-    <connection from="H1H0" to="H0G0" fromLane="0" toLane="0" via=":H0_0_0" dir="r" state="m"/>
+    <connection from="H1H0" to="H0G0" fromLane="0" toLane="0" via=":H0_0_0" dir="r" state="M"/>
     <connection from="H1H0" to="H0I0" fromLane="0" toLane="0" via=":H0_1_0" dir="l" state="m"/>
     <connection from="H20G20" to="G20G21" fromLane="0" toLane="0" via=":G20_0_0" dir="r" state="M"/>
     <connection from="H20G20" to="G20F20" fromLane="0" toLane="0" via=":G20_1_0" dir="s" state="M"/>
@@ -8228,7 +8201,6 @@
     <connection from="H9G9" to="G9F9" fromLane="0" toLane="0" via=":G9_1_0" dir="s" state="M"/>
     <connection from="H9H8" to="H8H7" fromLane="0" toLane="0" via=":H8_0_0" dir="s" state="m"/>
     <connection from="H9H8" to="H8I8" fromLane="0" toLane="0" via=":H8_1_0" dir="l" state="m"/>
-    <connection from="I0H0" to="H0G0" fromLane="0" toLane="0" via=":H0_2_0" dir="s" state="M"/>
     <connection from="I0I1" to="I1I2" fromLane="0" toLane="0" via=":I1_0_0" dir="s" state="M"/>
     <connection from="I0I1" to="I1H1" fromLane="0" toLane="0" via=":I1_1_0" dir="l" state="M"/>
     <connection from="I10H10" to="H10G10" fromLane="0" toLane="0" via=":H10_3_0" dir="s" state="M"/>
@@ -8378,7 +8350,6 @@
     <connection from=":B0_0" to="B0A0" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":B0_1" to="B0C0" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":B0_2" to="B0A0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":B0_3" to="B0C0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":B1_0" to="B1A1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":B1_1" to="B1B0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":B1_2" to="B1A1" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -8500,11 +8471,10 @@
     <connection from=":B3_2" to="B3A3" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":B3_3" to="B3B2" fromLane="0" toLane="0" via=":B3_4_0" dir="l" state="m"/>
     <connection from=":B3_4" to="B3B2" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":B30_0" to="B30A30" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":B30_1" to="B30B29" fromLane="0" toLane="0" via=":B30_4_0" dir="l" state="m"/>
-    <connection from=":B30_4" to="B30B29" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":B30_2" to="B30B29" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":B30_3" to="B30C30" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":B30_0" to="B30B29" fromLane="0" toLane="0" via=":B30_3_0" dir="l" state="m"/>
+    <connection from=":B30_3" to="B30B29" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":B30_1" to="B30B29" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":B30_2" to="B30C30" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":B4_0" to="B4B3" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":B4_1" to="B4C4" fromLane="0" toLane="0" via=":B4_4_0" dir="l" state="m"/>
     <connection from=":B4_4" to="B4C4" fromLane="0" toLane="0" dir="l" state="M"/>
@@ -9336,9 +9306,9 @@
     <connection from=":G9_3" to="G9F9" fromLane="0" toLane="0" via=":G9_4_0" dir="l" state="m"/>
     <connection from=":G9_4" to="G9F9" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":H0_0" to="H0G0" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":H0_1" to="H0I0" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":H0_2" to="H0G0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":H0_3" to="H0I0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":H0_1" to="H0I0" fromLane="0" toLane="0" via=":H0_3_0" dir="l" state="m"/>
+    <connection from=":H0_3" to="H0I0" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":H0_2" to="H0I0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":H1_0" to="H1G1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":H1_1" to="H1H0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":H1_2" to="H1G1" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -9461,10 +9431,9 @@
     <connection from=":H3_3" to="H3H2" fromLane="0" toLane="0" via=":H3_4_0" dir="l" state="m"/>
     <connection from=":H3_4" to="H3H2" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":H30_0" to="H30G30" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":H30_1" to="H30H29" fromLane="0" toLane="0" via=":H30_4_0" dir="l" state="m"/>
-    <connection from=":H30_4" to="H30H29" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":H30_1" to="H30H29" fromLane="0" toLane="0" via=":H30_3_0" dir="l" state="m"/>
+    <connection from=":H30_3" to="H30H29" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":H30_2" to="H30H29" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":H30_3" to="H30I30" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":H4_0" to="H4H3" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":H4_1" to="H4I4" fromLane="0" toLane="0" via=":H4_4_0" dir="l" state="m"/>
     <connection from=":H4_4" to="H4I4" fromLane="0" toLane="0" dir="l" state="M"/>

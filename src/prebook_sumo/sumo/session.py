@@ -1,0 +1,253 @@
+"""SUMO session: start → step → close, and the fleet commands the co-simulation needs.
+
+This is the only module that imports libsumo or traci. Headless runs use libsumo (one
+simulation per process, ~10x faster than traci); ``gui=True`` drives sumo-gui over traci
+with the same API.
+
+Fleet vehicles are plain SUMO vehicles of a vType with ``personCapacity=4``. Every
+planned stop is a *parking* stop (so a waiting vehicle does not block its lane) with a
+very long duration: the co-simulation itself ends each stop with :meth:`resume` when
+boarding/alighting is over, so service times follow the schedule core's rules exactly,
+and an idle vehicle simply stays parked at its last stop instead of reaching the end of
+its route (where SUMO would remove it).
+"""
+
+from __future__ import annotations
+
+import logging
+import os
+import shutil
+from dataclasses import dataclass
+from pathlib import Path
+from types import ModuleType
+from typing import Any
+
+from prebook_sumo.errors import SimulationError
+
+log = logging.getLogger(__name__)
+
+FLEET_VTYPE = "fleet"
+HOLD = 1.0e7  # "forever": stops are ended by resume()
+STOP_LENGTH = 8.0  # parking stop area before the stop position [m]
+PARKING = 1  # stop flag
+DECEL = 4.5  # m/s^2 of the fleet vType, used to find a point the vehicle can still brake for
+
+
+@dataclass(frozen=True, slots=True)
+class SumoState:
+    """A fleet vehicle as SUMO sees it now."""
+
+    road: str
+    lane_position: float
+    speed: float
+    stopped: bool
+    next_edge: str | None  # the route's edge after the current one (for internal edges)
+    odometer: float
+
+
+@dataclass(frozen=True, slots=True)
+class StopPlacement:
+    edge: str
+    offset: float
+
+
+class SumoSession:
+    """An explicit lifecycle around one SUMO simulation: ``start`` → ``step`` → ``close``.
+
+    ``close`` is safe to call twice; the session is also a context manager.
+    """
+
+    def __init__(
+        self,
+        net_file: Path,
+        output_dir: Path,
+        *,
+        begin: float,
+        step_length: float,
+        seed: int,
+        edgedata_period: float,
+        extra_additional: tuple[Path, ...] = (),
+        gui: bool = False,
+    ) -> None:
+        self.net_file = Path(net_file)
+        self.output_dir = Path(output_dir)
+        self.begin = begin
+        self.step_length = step_length
+        self.seed = seed
+        self.edgedata_period = edgedata_period
+        self.extra_additional = extra_additional
+        self.gui = gui
+        self._api: Any = None
+        self._closed = False
+
+    # -- lifecycle ---------------------------------------------------------------------
+    def start(self) -> SumoSession:
+        if self._api is not None:
+            raise SimulationError("SUMO session already started")
+        self.output_dir.mkdir(parents=True, exist_ok=True)
+        additional = self._write_additional()
+        binary = "sumo-gui" if self.gui else "sumo"
+        if self.gui and not os.environ.get("DISPLAY"):
+            raise SimulationError("--gui needs a display (DISPLAY is not set); run headless instead")
+        exe = shutil.which(binary) or binary
+        cmd = [
+            exe,
+            "--net-file",
+            str(self.net_file),
+            "--additional-files",
+            ",".join(str(p) for p in (additional, *self.extra_additional)),
+            "--begin",
+            f"{self.begin:g}",
+            "--step-length",
+            f"{self.step_length:g}",
+            "--seed",
+            str(self.seed),
+            "--tripinfo-output",
+            str(self.output_dir / "tripinfo.xml"),
+            "--tripinfo-output.write-unfinished",
+            "true",
+            "--device.fcd.probability",
+            "0",
+            "--no-step-log",
+            "true",
+            "--log",
+            str(self.output_dir / "sumo.log"),
+            "--collision.action",
+            "warn",
+            "--ignore-route-errors",
+            "false",
+        ]
+        api: ModuleType
+        if self.gui:
+            import traci as api
+        else:
+            import libsumo as api
+        try:
+            api.start(cmd)
+        except Exception as exc:  # libsumo raises its own exception type on bad input
+            raise SimulationError(
+                f"SUMO could not start ({exc}); see {self.output_dir / 'sumo.log'}"
+            ) from None
+        self._api = api
+        return self
+
+    def close(self) -> None:
+        if self._api is not None and not self._closed:
+            try:
+                self._api.close()
+            finally:
+                self._closed = True
+
+    def __enter__(self) -> SumoSession:
+        return self.start()
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    @property
+    def api(self) -> Any:
+        if self._api is None or self._closed:
+            raise SimulationError("SUMO session is not running (call start() first)")
+        return self._api
+
+    # -- time --------------------------------------------------------------------------
+    def step(self) -> float:
+        self.api.simulationStep()
+        return float(self.api.simulation.getTime())
+
+    @property
+    def time(self) -> float:
+        return float(self.api.simulation.getTime())
+
+    def stops_started(self) -> tuple[str, ...]:
+        return tuple(self.api.simulation.getStopStartingVehiclesIDList())
+
+    def teleports(self) -> int:
+        return int(self.api.simulation.getStartingTeleportNumber())
+
+    # -- fleet -------------------------------------------------------------------------
+    def add_parked_vehicle(self, vid: str, at: StopPlacement) -> None:
+        """Insert a fleet vehicle standing on ``at`` and park it there."""
+        api = self.api
+        api.route.add(f"init_{vid}", [at.edge])
+        api.vehicle.add(
+            vid,
+            f"init_{vid}",
+            typeID=FLEET_VTYPE,
+            depart="now",
+            departPos=f"{at.offset:.2f}",
+            departSpeed="0",
+        )
+        api.vehicle.setStop(
+            vid,
+            at.edge,
+            pos=at.offset,
+            laneIndex=0,
+            duration=HOLD,
+            flags=PARKING,
+            startPos=max(0.0, at.offset - STOP_LENGTH),
+        )
+
+    def present(self) -> set[str]:
+        return set(self.api.vehicle.getIDList())
+
+    def state(self, vid: str) -> SumoState:
+        v = self.api.vehicle
+        road = v.getRoadID(vid)
+        next_edge = None
+        if road.startswith(":"):
+            route = v.getRoute(vid)
+            idx = v.getRouteIndex(vid)
+            next_edge = route[idx + 1] if idx + 1 < len(route) else None
+        return SumoState(
+            road=road,
+            lane_position=float(v.getLanePosition(vid)),
+            speed=float(v.getSpeed(vid)),
+            stopped=bool(v.isStopped(vid)),
+            next_edge=next_edge,
+            odometer=float(v.getDistance(vid)),
+        )
+
+    def odometer(self, vid: str) -> float:
+        return float(self.api.vehicle.getDistance(vid))
+
+    def resume(self, vid: str) -> None:
+        """End the stop the vehicle is at."""
+        self.api.vehicle.resume(vid)
+
+    def apply_plan(self, vid: str, route: list[str], stops: list[StopPlacement]) -> None:
+        """Replace the vehicle's route and pending stops. Raises SimulationError with
+        SUMO's message if SUMO refuses (the caller re-plans, e.g. around the block)."""
+        v = self.api.vehicle
+        try:
+            for _ in range(len(v.getStops(vid))):
+                v.replaceStop(vid, 0, "")
+            v.setRoute(vid, route)
+            for s in stops:
+                v.setStop(
+                    vid,
+                    s.edge,
+                    pos=s.offset,
+                    laneIndex=0,
+                    duration=HOLD,
+                    flags=PARKING,
+                    startPos=max(0.0, s.offset - STOP_LENGTH),
+                )
+        except self._api.TraCIException as exc:
+            raise SimulationError(str(exc)) from None
+
+    def set_speed_factor(self, vid: str, factor: float) -> None:
+        self.api.vehicle.setSpeedFactor(vid, factor)
+
+    # -- files -------------------------------------------------------------------------
+    def _write_additional(self) -> Path:
+        path = self.output_dir / "sumo_fleet.add.xml"
+        path.write_text(
+            "<additional>\n"
+            f'  <vType id="{FLEET_VTYPE}" vClass="passenger" personCapacity="4" speedDev="0" sigma="0" '
+            f'decel="{DECEL}"/>\n'
+            f'  <edgeData id="fleet_edges" file="{self.output_dir / "edgedata.xml"}" '
+            f'period="{self.edgedata_period:g}" excludeEmpty="true"/>\n'
+            "</additional>\n"
+        )
+        return path
