@@ -208,20 +208,37 @@ def load_config(path: Path | None = None, overrides: list[str] | tuple[str, ...]
         raise ConfigError(f"config file {path} is not valid YAML: {exc}") from None
     if not isinstance(data, dict):
         raise ConfigError(f"config file {path}: the top level must be a mapping of sections")
-    for item in overrides:
-        _apply_override(data, item, path)
-    return config_from_dict(data, source=str(path), base_dir=path.parent)
+    keys = frozenset(_apply_override(data, item) for item in overrides)
+    return config_from_dict(data, source=str(path), base_dir=path.parent, overridden=keys)
 
 
-def config_from_dict(data: dict[str, Any], *, source: str = "<dict>", base_dir: Path | None = None) -> Config:
-    base_dir = base_dir or Path.cwd()
-    cfg = _build(Config, data, "", source, base_dir)
+@dataclass(frozen=True)
+class _Ctx:
+    """Where values come from, for error messages: the file, or a --set override."""
+
+    source: str
+    base_dir: Path
+    overridden: frozenset[str] = frozenset()
+
+    def at(self, key: str) -> str:
+        return f"--set {key}" if key in self.overridden else f"{self.source}: {key}"
+
+
+def config_from_dict(
+    data: dict[str, Any],
+    *,
+    source: str = "<dict>",
+    base_dir: Path | None = None,
+    overridden: frozenset[str] = frozenset(),
+) -> Config:
+    ctx = _Ctx(source, base_dir or Path.cwd(), overridden)
+    cfg = _build(Config, data, "", ctx)
     cfg = dataclasses.replace(cfg, source=source)
     _check_cross_fields(cfg, source)
     return cfg
 
 
-def _apply_override(data: dict[str, Any], item: str, source: Path) -> None:
+def _apply_override(data: dict[str, Any], item: str) -> str:
     key, sep, raw = item.partition("=")
     if not sep or not key:
         raise ConfigError(f"--set {item!r}: expected key.path=value, e.g. --set fleet.size=30")
@@ -237,74 +254,73 @@ def _apply_override(data: dict[str, Any], item: str, source: Path) -> None:
             raise ConfigError(f"--set {item!r}: {part!r} is not a section")
         node = child
     node[parts[-1]] = value
+    return key
 
 
-def _build(cls: type, data: Any, prefix: str, source: str, base_dir: Path) -> Any:
+def _build(cls: type, data: Any, prefix: str, ctx: _Ctx) -> Any:
     where = prefix.rstrip(".") or "top level"
     if data is None:
         data = {}
     if not isinstance(data, dict):
-        raise ConfigError(f"{source}: {where} must be a mapping, got {data!r}")
+        raise ConfigError(f"{ctx.at(where)} must be a mapping of keys, got {data!r}")
     hints = typing.get_type_hints(cls)
     fields = {f.name: f for f in dataclasses.fields(cls) if not f.metadata.get("internal")}
     unknown = sorted(set(data) - set(fields))
     if unknown:
         raise ConfigError(
-            f"{source}: unknown key {prefix}{unknown[0]!s}; allowed keys in {where}: {', '.join(fields)}"
+            f"{ctx.at(prefix + str(unknown[0]))}: unknown key; allowed keys in {where}: {', '.join(fields)}"
         )
     kwargs = {}
     for name, f in fields.items():
         if name not in data:
             continue
-        kwargs[name] = _convert(hints[name], data[name], f"{prefix}{name}", f.metadata, source, base_dir)
+        kwargs[name] = _convert(hints[name], data[name], f"{prefix}{name}", f.metadata, ctx)
     return cls(**kwargs)
 
 
-def _convert(tp: Any, value: Any, key: str, meta: Any, source: str, base_dir: Path) -> Any:
+def _convert(tp: Any, value: Any, key: str, meta: Any, ctx: _Ctx) -> Any:
     origin = typing.get_origin(tp)
     if dataclasses.is_dataclass(tp):
-        return _build(tp, value, key + ".", source, base_dir)
+        return _build(tp, value, key + ".", ctx)
     if origin in (types.UnionType, typing.Union):
         args = [a for a in typing.get_args(tp) if a is not type(None)]
         if value is None:
             return None
-        return _convert(args[0], value, key, meta, source, base_dir)
+        return _convert(args[0], value, key, meta, ctx)
     if origin is Literal:
         allowed = typing.get_args(tp)
         if value not in allowed:
-            raise ConfigError(
-                f"{source}: {key} = {value!r} is not allowed; choose one of {', '.join(allowed)}"
-            )
+            raise ConfigError(f"{ctx.at(key)} = {value!r} is not allowed; choose one of {', '.join(allowed)}")
         return value
     if tp is bool:
         if not isinstance(value, bool):
-            raise ConfigError(f"{source}: {key} = {value!r} must be true or false")
+            raise ConfigError(f"{ctx.at(key)} = {value!r} must be true or false")
         return value
     if tp is int:
         if isinstance(value, bool) or not isinstance(value, int):
-            raise ConfigError(f"{source}: {key} = {value!r} must be a whole number")
-        _check_range(value, key, meta, source)
+            raise ConfigError(f"{ctx.at(key)} = {value!r} must be a whole number")
+        _check_range(value, key, meta, ctx)
         return value
     if tp is float:
         if isinstance(value, bool) or not isinstance(value, int | float):
-            raise ConfigError(f"{source}: {key} = {value!r} must be a number")
-        _check_range(float(value), key, meta, source)
+            raise ConfigError(f"{ctx.at(key)} = {value!r} must be a number")
+        _check_range(float(value), key, meta, ctx)
         return float(value)
     if tp is Path:
         if not isinstance(value, str) or not value:
-            raise ConfigError(f"{source}: {key} = {value!r} must be a file path (a string)")
+            raise ConfigError(f"{ctx.at(key)} = {value!r} must be a file path (a string)")
         p = Path(value).expanduser()
-        return p if p.is_absolute() else (base_dir / p).resolve()
+        return p if p.is_absolute() else (ctx.base_dir / p).resolve()
     raise TypeError(f"config field {key} has unsupported type {tp}")  # a bug, not user input
 
 
-def _check_range(value: float, key: str, meta: Any, source: str) -> None:
+def _check_range(value: float, key: str, meta: Any, ctx: _Ctx) -> None:
     lo, hi, lo_open = meta.get("lo"), meta.get("hi"), meta.get("lo_open", False)
     if lo is not None and (value < lo or (lo_open and value == lo)):
         bound = f"> {lo}" if lo_open else f">= {lo}"
-        raise ConfigError(f"{source}: {key} = {value!r} is out of range; it must be {bound}")
+        raise ConfigError(f"{ctx.at(key)} = {value!r} is out of range; it must be {bound}")
     if hi is not None and value > hi:
-        raise ConfigError(f"{source}: {key} = {value!r} is out of range; it must be <= {hi}")
+        raise ConfigError(f"{ctx.at(key)} = {value!r} is out of range; it must be <= {hi}")
 
 
 def _check_cross_fields(cfg: Config, source: str) -> None:

@@ -242,6 +242,10 @@ class CoSimulation:
         finally:
             if bar is not None:
                 bar.close()
+            for veh in self.vehicles.values():  # services still in progress at the end
+                if veh.at_stop and not veh.service_logged:
+                    self._log_stop(veh)
+                    veh.service_logged = True
             end_odometers = self._final_odometers()
             if self.session is not None:
                 self.session.close()

@@ -239,6 +239,11 @@ class SumoSession:
     def set_speed_factor(self, vid: str, factor: float) -> None:
         self.api.vehicle.setSpeedFactor(vid, factor)
 
+    def find_route(self, from_edge: str, to_edge: str) -> tuple[float, float, tuple[str, ...]]:
+        """SUMO's own fastest route for the fleet vType: (travel time, length, edges)."""
+        r = self.api.simulation.findRoute(from_edge, to_edge, vType=FLEET_VTYPE)
+        return float(r.travelTime), float(r.length), tuple(r.edges)
+
     # -- files -------------------------------------------------------------------------
     def _write_additional(self) -> Path:
         path = self.output_dir / "sumo_fleet.add.xml"

@@ -1,0 +1,7 @@
+"""``python -m prebook_sumo`` = the ``prebook-sumo`` command."""
+
+import sys
+
+from prebook_sumo.cli import main
+
+sys.exit(main())

@@ -1,0 +1,161 @@
+"""End-to-end: the real SUMO (libsumo) and the real planners on the demo net, audited."""
+
+from __future__ import annotations
+
+import random
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+from conftest import DEMO_CONFIG, DEMO_NET, ROOT
+
+from prebook_sumo.audit import audit_run
+from prebook_sumo.config import load_config
+from prebook_sumo.model import Position
+from prebook_sumo.simulation import CoSimulation, run
+from prebook_sumo.sumo import SumoSession
+
+pytestmark = pytest.mark.sumo
+
+SHORT = ["simulation.end=1800", "output.progress=false"]
+
+
+def test_oracle_matches_sumo_findroute(demo_network, tmp_path: Path):
+    """Free-flow times of the oracle agree with SUMO's router (median error <= 5 %)."""
+    rng = random.Random(3)
+    n = len(demo_network.edge_ids)
+    errors = []
+    with SumoSession(DEMO_NET, tmp_path, begin=0, step_length=1, seed=1, edgedata_period=900) as s:
+        for _ in range(200):
+            i, j = rng.randrange(n), rng.randrange(n)
+            if i == j:
+                continue
+            a, b = demo_network.edge_ids[i], demo_network.edge_ids[j]
+            sumo_time, sumo_len, _ = s.find_route(a, b)
+            ours = demo_network.free_flow_time(Position(a, 0.0), Position(b, demo_network.edge_length(b)))
+            errors.append(abs(ours - sumo_time) / sumo_time)
+    assert np.median(errors) <= 0.05
+
+
+def test_oracle_route_is_connected(demo_network):
+    """Routes are edge sequences SUMO can drive (consecutive edges are connected)."""
+    import sumolib
+
+    net = sumolib.net.readNet(str(DEMO_NET))
+    rng = random.Random(5)
+    for _ in range(50):
+        a, b = rng.sample(demo_network.edge_ids, 2)
+        route = demo_network.route(Position(a, 5.0), Position(b, 5.0))
+        assert route[0] == a and route[-1] == b
+        for x, y in zip(route, route[1:], strict=False):
+            assert net.getEdge(y) in net.getEdge(x).getOutgoing()
+
+
+@pytest.mark.parametrize("online", ["insertion", "alonso_mora"])
+def test_demo_run_passes_audit(tmp_path: Path, online: str):
+    """A short demo run serves customers and its outputs pass the audit."""
+    cfg = load_config(DEMO_CONFIG, [*SHORT, f"operator.online={online}"])
+    result = run(cfg, tmp_path, progress=False)
+    report = audit_run(tmp_path)
+    assert report.ok, report.summary()
+    assert result.kpis["served"] > 0
+    req = pd.read_csv(tmp_path / "requests.csv")
+    assert set(req["status"]) <= {"served", "rejected", "unfinished"}
+    assert len(req) == req["id"].nunique() == result.kpis["requests"]
+    for name in ("vehicle_stops.csv", "kpis.json", "tripinfo.xml", "edgedata.xml", "config.resolved.yaml"):
+        assert (tmp_path / name).is_file()
+    km = result.kpis["fleet_km"]
+    assert km["total"] == pytest.approx(km["empty"] + km["occupied"])
+
+
+def test_same_seed_same_results(tmp_path: Path):
+    """Determinism: the same config and seed give identical outputs."""
+    cfg = load_config(DEMO_CONFIG, ["simulation.end=900", "operator.online=insertion"])
+    run(cfg, tmp_path / "a", progress=False)
+    run(cfg, tmp_path / "b", progress=False)
+    for name in ("requests.csv", "vehicle_stops.csv"):
+        assert (tmp_path / "a" / name).read_text() == (tmp_path / "b" / name).read_text()
+
+
+def test_interrupted_run_leaves_partial_outputs(tmp_path: Path, monkeypatch):
+    """Stopping a run (Ctrl-C) still writes usable, auditable outputs."""
+    cfg = load_config(DEMO_CONFIG, ["simulation.end=1800", "operator.online=insertion"])
+    sim = CoSimulation(cfg, tmp_path, progress=False)
+    real_batch = sim._batch
+    calls = {"n": 0}
+
+    def batch(t, new):
+        calls["n"] += 1
+        if calls["n"] == 12:
+            raise KeyboardInterrupt
+        real_batch(t, new)
+
+    monkeypatch.setattr(sim, "_batch", batch)
+    with pytest.raises(KeyboardInterrupt):
+        sim.run()
+    kpis = (tmp_path / "kpis.json").read_text()
+    assert '"interrupted": true' in kpis
+    assert audit_run(tmp_path).ok
+
+
+def _cli(*args: str) -> subprocess.CompletedProcess[str]:
+    return subprocess.run(
+        [sys.executable, "-m", "prebook_sumo", *args], capture_output=True, text=True, cwd=ROOT, timeout=300
+    )
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ["run", "--set", "fleet.size=-3"],
+        ["run", "--set", "fleet.wheels=3"],
+        ["run", "--set", "operator.online=bogus"],
+        ["run", "no/such/config.yaml"],
+        ["run", "--set", "demand.source=file", "--set", "demand.file=missing.csv"],
+    ],
+)
+def test_cli_bad_input_one_message_no_traceback(args):
+    """Bad CLI input: one clear message on stderr, exit code 2, no traceback."""
+    res = _cli(*args)
+    assert res.returncode == 2
+    assert "Traceback" not in res.stderr
+    assert res.stderr.startswith("error: ")
+    assert len(res.stderr.strip().splitlines()) == 1
+
+
+def test_cli_bad_request_file(tmp_path: Path):
+    """A malformed request file is reported with file, line and column."""
+    bad = tmp_path / "req.csv"
+    bad.write_text(
+        "id,kind,request_time,earliest_pickup,origin_edge,origin_pos,destination_edge,destination_pos\n"
+        "a,on_demand,10,10,A6A7,5,C20C21,5\n"
+        "b,on_demand,zz,10,A6A7,5,C20C21,5\n"
+    )
+    res = _cli(
+        "run",
+        "--quiet",
+        "--set",
+        "demand.source=file",
+        "--set",
+        f"demand.file={bad}",
+        "--output",
+        str(tmp_path / "out"),
+    )
+    assert res.returncode == 2 and "Traceback" not in res.stderr
+    assert "line 3" in res.stderr and "request_time" in res.stderr
+
+
+def test_only_the_sumo_package_imports_libsumo():
+    """libsumo/traci are imported only inside prebook_sumo/sumo/."""
+    src = ROOT / "src" / "prebook_sumo"
+    offenders = []
+    for f in src.rglob("*.py"):
+        if "sumo" in f.relative_to(src).parts[:-1]:
+            continue
+        text = f.read_text()
+        if "import libsumo" in text or "import traci" in text or "from traci" in text:
+            offenders.append(str(f))
+    assert not offenders
