@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import random
 import subprocess
 import sys
@@ -10,13 +11,14 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
-from conftest import DEMO_CONFIG, DEMO_NET, ROOT
 
 from prebook_sumo.audit import audit_run
 from prebook_sumo.config import load_config
 from prebook_sumo.model import Position
 from prebook_sumo.simulation import CoSimulation, run
 from prebook_sumo.sumo import SumoSession
+
+from conftest import DEMO_CONFIG, DEMO_NET, ROOT
 
 pytestmark = pytest.mark.sumo
 
@@ -34,7 +36,7 @@ def test_oracle_matches_sumo_findroute(demo_network, tmp_path: Path):
             if i == j:
                 continue
             a, b = demo_network.edge_ids[i], demo_network.edge_ids[j]
-            sumo_time, sumo_len, _ = s.find_route(a, b)
+            sumo_time, _, _ = s.find_route(a, b)
             ours = demo_network.free_flow_time(Position(a, 0.0), Position(b, demo_network.edge_length(b)))
             errors.append(abs(ours - sumo_time) / sumo_time)
     assert np.median(errors) <= 0.05
@@ -50,7 +52,7 @@ def test_oracle_route_is_connected(demo_network):
         a, b = rng.sample(demo_network.edge_ids, 2)
         route = demo_network.route(Position(a, 5.0), Position(b, 5.0))
         assert route[0] == a and route[-1] == b
-        for x, y in zip(route, route[1:], strict=False):
+        for x, y in itertools.pairwise(route):
             assert net.getEdge(y) in net.getEdge(x).getOutgoing()
 
 
