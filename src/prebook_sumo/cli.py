@@ -56,7 +56,7 @@ def build_parser() -> argparse.ArgumentParser:
     keys = sub.add_parser("config-keys", help="list every config key with its default and meaning")
     keys.set_defaults(func=_cmd_keys)
 
-    for module in ("prebook_sumo.cli_data", "prebook_sumo.cli_studies"):
+    for module in ("prebook_sumo.cli_data", "prebook_sumo.cli_baseline", "prebook_sumo.cli_studies"):
         try:
             mod = __import__(module, fromlist=["register"])
         except ImportError:
