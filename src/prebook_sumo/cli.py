@@ -8,6 +8,8 @@ outputs and exits 130.
 from __future__ import annotations
 
 import argparse
+import importlib
+import importlib.util
 import logging
 import sys
 from collections.abc import Sequence
@@ -57,11 +59,8 @@ def build_parser() -> argparse.ArgumentParser:
     keys.set_defaults(func=_cmd_keys)
 
     for module in ("prebook_sumo.cli_data", "prebook_sumo.cli_baseline", "prebook_sumo.cli_studies"):
-        try:
-            mod = __import__(module, fromlist=["register"])
-        except ImportError:
-            continue
-        mod.register(sub)
+        if importlib.util.find_spec(module) is not None:  # optional command groups
+            importlib.import_module(module).register(sub)
     return p
 
 

@@ -46,6 +46,7 @@ class RunInfo:
     operator_seconds: float = math.nan
     batches: int = 0
     teleports: int = 0
+    repositionings: int = 0
     push_errors: int = 0
     interrupted: bool = False
 
@@ -184,6 +185,7 @@ def compute_kpis(
         "size": info.fleet_size,
         "teleports": info.teleports,
         "sumo_plan_refusals": info.push_errors,
+        "repositionings": info.repositionings,
     }
     hours = (info.end - info.start) / 3600
     out["wall_seconds"] = {

@@ -27,7 +27,9 @@ from dataclasses import dataclass, replace
 from prebook_sumo.config import Config
 from prebook_sumo.model import (
     EndConstraint,
+    Position,
     RequestId,
+    RequestKind,
     ServiceParams,
     StopKind,
     TripSpec,
@@ -35,6 +37,7 @@ from prebook_sumo.model import (
     VehicleState,
 )
 from prebook_sumo.network import NetworkOracle
+from prebook_sumo.online.repositioning import RepositionCandidate, RepositionMove, assign_repositioning
 from prebook_sumo.planning import (
     OfflineResult,
     OnlineAssigner,
@@ -176,6 +179,27 @@ class Operator:
             result.runtime,
         )
         return result
+
+    def reposition(
+        self,
+        t: float,
+        vehicles: Sequence[VehicleState],
+        plans: Mapping[VehicleId, Schedule],
+        targets: Sequence[Position],
+    ) -> list[RepositionMove]:
+        """Reactive repositioning of idle vehicles (nothing on board, no on-demand stop
+        planned; a planned pre-booked pick-up next is allowed, see the eligibility rule)."""
+        candidates = []
+        for v in vehicles:
+            plan = plans[v.id]
+            if v.onboard or any(self.trips[s.request_id].request.kind is RequestKind.ON_DEMAND for s in plan):
+                continue
+            nxt = None
+            if plan:
+                first = plan[0]
+                nxt = (first.position, self.trips[first.request_id].earliest_pickup)
+            candidates.append(RepositionCandidate(v, nxt))
+        return assign_repositioning(t, candidates, targets, self.oracle, t_repo=self.config.operator.t_repo)
 
     def batch(
         self,

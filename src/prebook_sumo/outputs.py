@@ -198,6 +198,7 @@ class RunOutputs:
         operator_seconds: float,
         batches: int,
         teleports: int,
+        repositionings: int,
         push_errors: int,
         interrupted: bool,
         network: Any,
@@ -220,6 +221,7 @@ class RunOutputs:
             operator_seconds=operator_seconds,
             batches=batches,
             teleports=teleports,
+            repositionings=repositionings,
             push_errors=push_errors,
             interrupted=interrupted,
         )

@@ -75,6 +75,8 @@ class _Vehicle:
     dirty: bool = False
     push_failures: int = 0
     released_odometer: float = -1.0
+    holding: bool = False  # parked with no service (idle or repositioned): plans apply at once
+    leave_by: float | None = None  # repositioned: latest departure for its next pre-booking
     planned_arrival: dict[tuple[RequestId, StopKind], tuple[float, float]] = field(default_factory=dict)
     boarded: list[RequestId] = field(default_factory=list)
     alighted: list[RequestId] = field(default_factory=list)
@@ -176,6 +178,8 @@ class CoSimulation:
         self.batches = 0
         self.push_errors = 0
         self.teleports = 0
+        self.repositionings = 0
+        self._repositioned_for: set[RequestId] = set()
 
     # -- main loop -----------------------------------------------------------------------
     def run(self) -> RunResult:
@@ -206,6 +210,7 @@ class CoSimulation:
 
                 bar = tqdm(total=sim.end + sim.drain - sim.start, unit="sim s", mininterval=1.0)
             next_batch = t
+            next_reposition = t + cfg.operator.repositioning_period
             cursor = 0
             last_factor_hour = -1
             horizon = sim.end + sim.drain
@@ -230,6 +235,9 @@ class CoSimulation:
                         cursor += 1
                     self._batch(t, new)
                     next_batch += cfg.operator.delta_t
+                    if cfg.operator.repositioning and t >= next_reposition:
+                        self._reposition(t)
+                        next_reposition += cfg.operator.repositioning_period
                 if bar is not None:
                     bar.n = min(t - sim.start, bar.total)
                     bar.set_postfix(self._counts(), refresh=False)
@@ -258,6 +266,7 @@ class CoSimulation:
             operator_seconds=self.operator_seconds,
             batches=self.batches,
             teleports=self.teleports,
+            repositionings=self.repositionings,
             push_errors=self.push_errors,
             interrupted=interrupted,
             network=self.network,
@@ -350,6 +359,10 @@ class CoSimulation:
                 rec.drop_off(dropoff_time=start)
                 veh.alighted.append(stop.request_id)
             clock = start + self.params.boarding_time
+        veh.holding = not group
+        if veh.holding and veh.leave_by is not None:
+            clock = max(clock, veh.leave_by)
+        veh.leave_by = None
         veh.service_end = clock
         veh.service_logged = not group
 
@@ -418,6 +431,47 @@ class CoSimulation:
             self.records[rid].reject(t)
         self._apply(t, states, decision.plans)
 
+    def _reposition(self, t: float) -> None:
+        """Send idle vehicles towards origins of on-demand requests rejected since the
+        last round (see :mod:`prebook_sumo.online.repositioning`)."""
+        targets = [
+            rec.trip.request.origin
+            for rid, rec in self.records.items()
+            if rec.status == "rejected"
+            and rec.trip.request.kind is RequestKind.ON_DEMAND
+            and rid not in self._repositioned_for
+        ]
+        self._repositioned_for.update(rid for rid, rec in self.records.items() if rec.status == "rejected")
+        if not targets:
+            return
+        states = {v.id: self._state(v, t) for v in self.vehicles.values()}
+        plans = {v.id: tuple(v.queue) for v in self.vehicles.values()}
+        o0 = time.perf_counter()
+        moves = self.operator.reposition(t, list(states.values()), plans, targets)
+        self.operator_seconds += time.perf_counter() - o0
+        for move in moves:
+            veh = self.vehicles[move.vehicle]
+            if veh.at_stop:
+                if not veh.holding:
+                    continue
+                self._s().resume(veh.id)
+                veh.released_odometer = self._s().odometer(veh.id)
+                veh.at_stop = False
+            start = states[veh.id].position
+            try:
+                self._s().apply_plan(
+                    veh.id,
+                    self.network.route(start, move.target),
+                    [StopPlacement(move.target.edge, move.target.offset)],
+                )
+            except SimulationError as exc:
+                log.info("vehicle %s: repositioning refused by SUMO (%s); plan re-pushed", veh.id, exc)
+                veh.dirty = True
+                continue
+            veh.sumo_groups, veh.sumo_group_pos = [[]], [move.target]
+            veh.leave_by = move.leave_by
+            self.repositionings += 1
+
     def _apply(self, t: float, states: Sequence[VehicleState], plans: dict[VehicleId, Schedule]) -> None:
         by_id = {s.id: s for s in states}
         for vid, plan in plans.items():
@@ -429,7 +483,7 @@ class CoSimulation:
                 continue
             veh.queue = list(plan)
             self._remember_eta(veh, by_id[vid], t)
-            if veh.at_stop and veh.service_end > t:
+            if veh.at_stop and veh.service_end > t and not veh.holding:
                 veh.dirty = True  # applied when the service in progress ends
             elif veh.at_stop:
                 self._end_service(veh, t)
@@ -490,7 +544,7 @@ class CoSimulation:
         onboard = tuple(Onboard(r, p) for r, p in veh.onboard.items())
         if veh.at_stop:
             assert veh.stop_pos is not None
-            return VehicleState(veh.id, veh.stop_pos, max(t, veh.service_end), onboard)
+            return VehicleState(veh.id, veh.stop_pos, t if veh.holding else max(t, veh.service_end), onboard)
         st = self._s().state(veh.id)
         if st.road == "":
             # off the lane: either just released from its parking stop (has not moved
