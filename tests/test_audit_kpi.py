@@ -7,12 +7,13 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
-from conftest import DEMO_CONFIG
 
 from prebook_sumo.audit import audit_run
 from prebook_sumo.config import load_config
 from prebook_sumo.kpi import distance_split
 from prebook_sumo.simulation import run
+
+from conftest import DEMO_CONFIG
 
 
 @pytest.fixture(scope="module")

@@ -5,10 +5,11 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
-from conftest import DEMO_CONFIG
 
 from prebook_sumo.config import config_to_dict, describe_keys, load_config
 from prebook_sumo.errors import ConfigError
+
+from conftest import DEMO_CONFIG
 
 
 def test_demo_config_has_seed_base_values():

@@ -309,9 +309,11 @@ class SumoNetwork:
             step = np.zeros(n)
             step[reach] = np.asarray(self._g_dist[p[reach], np.nonzero(reach)[0]]).ravel()
             step[~reach & ~np.isfinite(time[k])] = np.inf
+            # float32 halves the cache of a big net (a row of 12k edges: 144 kB);
+            # its ~1e-7 relative error is far below SUMO's step of 1 s
             self._rows[int(src)] = _Row(
-                time=time[k].astype(np.float64),
-                dist=_accumulate_along_tree(step, p),
+                time=time[k].astype(np.float32),
+                dist=_accumulate_along_tree(step, p).astype(np.float32),
                 pred=p.astype(np.int32),
             )
 

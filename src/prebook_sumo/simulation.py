@@ -31,7 +31,7 @@ from pathlib import Path
 
 from prebook_sumo.config import Config
 from prebook_sumo.demand import read_requests, split_prebooked, synthetic_requests
-from prebook_sumo.errors import SimulationError
+from prebook_sumo.errors import DemandError, SimulationError
 from prebook_sumo.model import (
     Onboard,
     Position,
@@ -108,6 +108,14 @@ def load_requests(cfg: Config, network: SumoNetwork, rng: random.Random) -> list
                 sim.start,
                 sim.end,
             )
+        if dem.prebooking_share > 0:
+            if any(r.kind is RequestKind.PREBOOKED for r in inside):
+                raise DemandError(
+                    f"{dem.file} already contains pre-booked requests, and demand.prebooking_share = "
+                    f"{dem.prebooking_share} would split it again; set demand.prebooking_share: 0 to use "
+                    "the file's kinds, or use an all on-demand file"
+                )
+            inside = split_prebooked(inside, dem.prebooking_share, rng)
         return inside
     requests = synthetic_requests(
         network.edge_ids,
