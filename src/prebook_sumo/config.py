@@ -63,7 +63,9 @@ class NetworkConfig:
         1.5, "seconds added per minor (yielding) link, as SUMO's router does", **_range(0, 60)
     )
     calibrate_sumo: bool = _f(
-        True, "slow SUMO's fleet by the same factor (vType speedFactor) so plans and SUMO agree"
+        True,
+        "set the fleet's SUMO speed factor, per hour, to the value measured by probe drives at "
+        "which SUMO's times match the planned ones (cached next to the net)",
     )
 
 

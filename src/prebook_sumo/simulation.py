@@ -29,6 +29,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from prebook_sumo.calibration import calibrate
 from prebook_sumo.config import Config
 from prebook_sumo.demand import read_requests, split_prebooked, synthetic_requests
 from prebook_sumo.errors import DemandError, SimulationError
@@ -170,6 +171,7 @@ class CoSimulation:
             minor_link_penalty=cfg.network.minor_link_penalty,
             leg_overhead=cfg.network.leg_overhead,
         )
+        self.calibration = calibrate(self.network) if cfg.network.calibrate_sumo else None
         self.rng = random.Random(cfg.simulation.seed)
         requests = load_requests(cfg, self.network, self.rng)
         self.trips: dict[RequestId, TripSpec] = {
@@ -573,13 +575,12 @@ class CoSimulation:
 
     # -- helpers -----------------------------------------------------------------------
     def _calibrate_speed(self, t: float) -> None:
-        if not self.cfg.network.calibrate_sumo:
+        """Set the fleet's SUMO speed factor of this hour (measured, see calibration.py)."""
+        if self.calibration is None:
             return
-        factor = self.network.factors.at(t)
-        if factor == 1.0 and self.network.factors.daily_mean == 1.0:
-            return
+        s = self.calibration.speed_factor_for(self.network.factors.at(t))
         for vid in self._s().present() & self.vehicles.keys():
-            self._s().set_speed_factor(vid, 1.0 / factor)
+            self._s().set_speed_factor(vid, s)
 
     def _open_customers(self) -> bool:
         return any(r.status in ("accepted", "onboard") for r in self.records.values())
