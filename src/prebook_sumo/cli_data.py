@@ -33,7 +33,19 @@ DEFAULT_ZONES = Path("../shared/data/nyc_tlc/taxi_zones")
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
-    """Add ``build-net`` and ``demand`` to the main CLI's subparsers."""
+    """Add ``build-net``, ``demand`` and ``calibrate-fleet`` to the main CLI's subparsers."""
+    c = subparsers.add_parser(
+        "calibrate-fleet",
+        help="smallest fleet serving a target share of on-demand customers (0 % pre-booking)",
+    )
+    c.add_argument("config", nargs="?", type=Path, help="scenario YAML (default: configs/demo.yaml)")
+    c.add_argument("--min", dest="lo", type=int, default=5, help="smallest fleet size tried")
+    c.add_argument("--max", dest="hi", type=int, default=400, help="largest fleet size tried")
+    c.add_argument("--target", type=float, default=0.9, help="on-demand service rate to reach")
+    c.add_argument("--output", type=Path, default=Path("output/calibrate_fleet"))
+    c.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE")
+    c.set_defaults(func=run_calibrate_fleet)
+
     p = subparsers.add_parser(
         "build-net",
         help="build a SUMO net from OSM, MATSim or a place name",
@@ -174,3 +186,25 @@ def main(argv: list[str] | None = None) -> int:
 
 if __name__ == "__main__":
     raise SystemExit(main())
+
+
+def run_calibrate_fleet(args: argparse.Namespace) -> int:
+    from prebook_sumo.fleet_calibration import calibrate_fleet
+
+    if not 0 < args.target <= 1:
+        raise DemandError(f"--target {args.target}: must be a share in (0, 1]")
+    if not 1 <= args.lo <= args.hi:
+        raise DemandError(f"--min {args.lo} / --max {args.hi}: need 1 <= min <= max")
+    best, curve = calibrate_fleet(
+        args.config, list(args.overrides), args.output, lo=args.lo, hi=args.hi, target=args.target
+    )
+    print("fleet_size  on_demand_service_rate")
+    for p in curve:
+        print(f"{p.fleet_size:10d}  {p.on_demand_service_rate:.3f}")
+    if best is None:
+        print(
+            f"no fleet up to {args.hi} reaches {args.target:.0%}; curve in {args.output / 'fleet_curve.csv'}"
+        )
+        return 1
+    print(f"smallest fleet reaching {args.target:.0%}: {best} (curve in {args.output / 'fleet_curve.csv'})")
+    return 0
