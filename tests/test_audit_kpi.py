@@ -33,7 +33,7 @@ def _tampered(src: Path, dst: Path, edit) -> Path:
 
 
 def test_untouched_run_passes(demo_run):
-    assert audit_run(demo_run).ok
+    assert audit_run(demo_run).strict_ok
 
 
 @pytest.mark.parametrize(
@@ -60,8 +60,9 @@ def test_audit_detects_violations(demo_run, tmp_path, name, needle):
             req["status"] = "lost"
 
     rep = audit_run(_tampered(demo_run, tmp_path / name, apply))
-    assert not rep.ok
-    assert any(needle in v for v in rep.violations), rep.violations[:3]
+    assert not rep.strict_ok
+    found = rep.promise_breaks if name == "late" else rep.violations
+    assert any(needle in v for v in found), found[:3]
 
 
 def test_audit_detects_long_ride(demo_run, tmp_path):
@@ -70,7 +71,8 @@ def test_audit_detects_long_ride(demo_run, tmp_path):
         req.loc[m, "in_vehicle_time"] = req.loc[m, "direct_time"] * 2 + 60
 
     rep = audit_run(_tampered(demo_run, tmp_path / "ride", apply))
-    assert any("rode" in v for v in rep.violations)
+    assert rep.ok and not rep.strict_ok
+    assert any("rode" in v for v in rep.promise_breaks)
 
 
 def test_audit_detects_over_capacity(demo_run, tmp_path):

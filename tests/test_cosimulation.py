@@ -62,7 +62,7 @@ def test_demo_run_passes_audit(tmp_path: Path, online: str):
     cfg = load_config(DEMO_CONFIG, [*SHORT, f"operator.online={online}"])
     result = run(cfg, tmp_path, progress=False)
     report = audit_run(tmp_path)
-    assert report.ok, report.summary()
+    assert report.strict_ok, report.summary(strict=True)
     assert result.kpis["served"] > 0
     req = pd.read_csv(tmp_path / "requests.csv")
     assert set(req["status"]) <= {"served", "rejected", "unfinished"}

@@ -27,20 +27,43 @@ ODOMETER_REL_TOL = 0.01
 
 @dataclass
 class AuditReport:
+    """``violations``: integrity failures (lost customers, inconsistent accounting, early
+    pick-ups, over capacity, km mismatch) — a correct run has none. ``promise_breaks``:
+    customers picked up after their window or riding longer than the detour limit. The
+    planner only accepts schedules that keep every promise, so on a net where SUMO's times
+    follow the plan (the demo) there are none; where real traffic (e.g. traffic lights)
+    makes SUMO slower than planned they measure how often promises break, and ``strict``
+    counts them as failures."""
+
     run_dir: Path
     violations: list[str] = field(default_factory=list)
+    promise_breaks: list[str] = field(default_factory=list)
     checked: dict[str, int] = field(default_factory=dict)
 
     @property
     def ok(self) -> bool:
         return not self.violations
 
-    def summary(self) -> str:
-        head = f"audit of {self.run_dir}: {'PASSED' if self.ok else 'FAILED'}"
+    @property
+    def strict_ok(self) -> bool:
+        return not self.violations and not self.promise_breaks
+
+    def summary(self, *, strict: bool = False) -> str:
+        passed = self.strict_ok if strict else self.ok
+        head = f"audit of {self.run_dir}: {'PASSED' if passed else 'FAILED'}"
         lines = [head] + [f"  checked {k}: {v}" for k, v in self.checked.items()]
         lines += [f"  VIOLATION: {v}" for v in self.violations[:30]]
         if len(self.violations) > 30:
             lines.append(f"  ... and {len(self.violations) - 30} more")
+        if self.promise_breaks:
+            served = max(self.checked.get("served", 0), 1)
+            lines.append(
+                f"  promises broken by real traffic: {len(self.promise_breaks)} "
+                f"({len(self.promise_breaks) / served:.1%} of served); e.g."
+            )
+            lines += [f"    {v}" for v in self.promise_breaks[:5]]
+        else:
+            lines.append("  every promise kept (pick-up windows and detour limits)")
         return "\n".join(lines)
 
 
@@ -82,13 +105,13 @@ def audit_run(run_dir: Path) -> AuditReport:
         if r["pickup_time"] < r["earliest_pickup"] - 1e-6:
             v.append(f"request {r['id']} picked up at {r['pickup_time']} before t_e {r['earliest_pickup']}")
         if r["pickup_time"] > r["earliest_pickup"] + max_wait + tol:
-            v.append(
+            rep.promise_breaks.append(
                 f"request {r['id']} picked up at {r['pickup_time']}, after t_e + max wait "
                 f"{r['earliest_pickup'] + max_wait} (+{tol:g} s tolerance)"
             )
         limit = (1 + max_detour) * r["direct_time"] + boarding + tol
         if r["in_vehicle_time"] > limit:
-            v.append(
+            rep.promise_breaks.append(
                 f"request {r['id']} rode {r['in_vehicle_time']:.1f} s > limit {limit:.1f} s "
                 f"(detour {r['detour_ratio']:.3f} > {max_detour}, tolerance {tol:g} s)"
             )

@@ -49,10 +49,12 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--quiet", action="store_true", help="no progress bar")
     run.add_argument("--gui", action="store_true", help="run in sumo-gui over traci (needs a display)")
     run.add_argument("--no-audit", action="store_true", help="skip the audit of the outputs")
+    run.add_argument("--strict", action="store_true", help="a broken promise fails the audit too")
     run.set_defaults(func=_cmd_run)
 
     audit = sub.add_parser("audit", help="check a run folder: constraints, promises, fleet km")
     audit.add_argument("run_dir", type=Path)
+    audit.add_argument("--strict", action="store_true", help="a broken promise fails the audit too")
     audit.set_defaults(func=_cmd_audit)
 
     keys = sub.add_parser("config-keys", help="list every config key with its default and meaning")
@@ -83,8 +85,8 @@ def _cmd_run(args: argparse.Namespace) -> int:
     )
     if not args.no_audit:
         report = audit_run(result.output_dir)
-        print(report.summary())
-        return 0 if report.ok else 1
+        print(report.summary(strict=args.strict))
+        return 0 if (report.strict_ok if args.strict else report.ok) else 1
     return 0
 
 
@@ -92,8 +94,8 @@ def _cmd_audit(args: argparse.Namespace) -> int:
     from prebook_sumo.audit import audit_run
 
     report = audit_run(args.run_dir)
-    print(report.summary())
-    return 0 if report.ok else 1
+    print(report.summary(strict=args.strict))
+    return 0 if (report.strict_ok if args.strict else report.ok) else 1
 
 
 def _cmd_keys(args: argparse.Namespace) -> int:

@@ -63,6 +63,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--crs", help="CRS of a MATSim file's coordinates (default: from the file, else EPSG:2263)"
     )
+    p.add_argument(
+        "--traffic-lights",
+        choices=("default", "guess", "none"),
+        default="default",
+        help="default: OSM's mapped signals / guessed for MATSim; guess; none (priority junctions)",
+    )
     p.add_argument("--show-commands", action="store_true", help="print the netconvert commands")
     p.set_defaults(func=run_build_net)
 
@@ -108,7 +114,15 @@ def run_build_net(args: argparse.Namespace) -> int:
         default = _slug(Path(source).stem)
     name = args.name or (args.output.name if args.output else default)
     output = args.output or Path("sumo_net") / name
-    manifest = build_net(source, output, kind=kind, name=name, crs=args.crs, verbose=args.show_commands)
+    manifest = build_net(
+        source,
+        output,
+        kind=kind,
+        name=name,
+        crs=args.crs,
+        traffic_lights=args.traffic_lights,
+        verbose=args.show_commands,
+    )
     print(manifest.summary())
     print(f"  manifest {output / 'manifest.json'}")
     return 0

@@ -38,7 +38,7 @@ class SimulationConfig:
     step_length: float = _f(1.0, "SUMO step length [s]", **_range(0.1, 10))
     seed: int = _f(42, "seed of every random choice (demand, initial positions, SUMO)", **_range(0))
     drain: float = _f(
-        1800.0,
+        3600.0,
         "extra simulated time after `end` in which accepted customers are still served [s]",
         **_range(0),
     )

@@ -52,35 +52,80 @@ MAX_SCC_PASSES = 4
 
 # Options shared by every source.
 COMMON_OPTIONS: tuple[str, ...] = (
-    "--remove-edges.isolated", "true",
-    "--no-turnarounds.except-deadend", "true",
-    "--junctions.corner-detail", "5",
-    "--output.street-names", "true",
+    "--remove-edges.isolated",
+    "true",
+    "--no-turnarounds.except-deadend",
+    "true",
+    "--junctions.corner-detail",
+    "5",
+    "--output.street-names",
+    "true",
 )
 # OSM: passenger roads only (no parking aisles / driveways / tracks), joined junction
 # clusters (dual carriageways), ramps, OSM signals kept and merged, simple ones dropped.
 OSM_OPTIONS: tuple[str, ...] = (
-    "--keep-edges.by-vclass", VEHICLE_CLASS,
-    "--remove-edges.by-type", "highway.service,highway.track,highway.services,highway.raceway",
-    "--geometry.remove", "true",
-    "--ramps.guess", "true",
-    "--junctions.join", "true",
-    "--tls.guess-signals", "true",
-    "--tls.discard-simple", "true",
-    "--tls.join", "true",
-    "--keep-edges.components", "1",
+    "--keep-edges.by-vclass",
+    VEHICLE_CLASS,
+    "--remove-edges.by-type",
+    "highway.service,highway.track,highway.services,highway.raceway",
+    "--geometry.remove",
+    "true",
+    "--ramps.guess",
+    "true",
+    "--junctions.join",
+    "true",
+    "--tls.guess-signals",
+    "true",
+    "--tls.discard-simple",
+    "true",
+    "--tls.join",
+    "true",
+    "--keep-edges.components",
+    "1",
 )
 # MATSim: links are already junction-to-junction; it has no signal data, so guess them.
 MATSIM_OPTIONS: tuple[str, ...] = (
-    "--proj.utm", "true",
-    "--keep-edges.by-vclass", VEHICLE_CLASS,
-    "--tls.guess", "true",
-    "--keep-edges.components", "1",
+    "--proj.utm",
+    "true",
+    "--keep-edges.by-vclass",
+    VEHICLE_CLASS,
+    "--tls.guess",
+    "true",
+    "--keep-edges.components",
+    "1",
 )
+TRAFFIC_LIGHTS = ("default", "guess", "none")
+_TLS_FLAGS = ("--tls.guess", "--tls.guess-signals", "--tls.discard-simple", "--tls.join")
+
+
+def _with_traffic_lights(options: tuple[str, ...], mode: str) -> tuple[str, ...]:
+    """The netconvert options of a source with its traffic-light flags replaced."""
+    if mode == "default":
+        return options
+    out: list[str] = []
+    it = iter(options)
+    for opt in it:
+        if opt in _TLS_FLAGS:
+            next(it)  # drop the flag's value
+            continue
+        out.append(opt)
+    if mode == "guess":
+        out += ["--tls.guess", "true", "--tls.join", "true"]
+    else:
+        out += ["--tls.discard-loaded", "true", "--tls.guess", "false"]
+    return tuple(out)
+
+
 # Priorities of MATSim link types (SUMO uses them for right of way).
 _MATSIM_PRIORITY = {
-    "motorway": 13, "trunk": 12, "primary": 11, "secondary": 10, "tertiary": 9,
-    "unclassified": 8, "residential": 7, "living_street": 6,
+    "motorway": 13,
+    "trunk": 12,
+    "primary": 11,
+    "secondary": 10,
+    "tertiary": 9,
+    "unclassified": 8,
+    "residential": 7,
+    "living_street": 6,
 }
 _NON_ROAD_CLASSES = "pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship"
 
@@ -135,6 +180,7 @@ def build_net(
     name: str | None = None,
     crs: str | None = None,
     extra_options: Sequence[str] = (),
+    traffic_lights: str = "default",
     verbose: bool = False,
 ) -> Manifest:
     """Build ``output_dir/<name>.net.xml`` from an OSM file, a MATSim file or a place name.
@@ -143,8 +189,12 @@ def build_net(
     existing file needs ``kind="place"``). ``name`` defaults to the output folder's name.
     ``crs`` overrides the MATSim file's CRS (default: its ``coordinateReferenceSystem``
     attribute, else EPSG:2263). ``extra_options`` are appended to the first netconvert
-    call.
+    call. ``traffic_lights``: ``default`` (OSM: the mapped signals; MATSim: guessed),
+    ``guess`` (netconvert guesses them), or ``none`` (priority junctions only — SUMO's
+    travel times then vary far less around the plan, see the README).
     """
+    if traffic_lights not in TRAFFIC_LIGHTS:
+        raise NetworkError(f"traffic lights {traffic_lights!r}: choose one of {', '.join(TRAFFIC_LIGHTS)}")
     t0 = time.perf_counter()
     output_dir = Path(output_dir)
     name = name or output_dir.name
@@ -173,6 +223,7 @@ def build_net(
     else:
         raise NetworkError(f"unknown network source kind {kind!r}; use osm, matsim or place")
 
+    options = _with_traffic_lights(options, traffic_lights)
     raw = work / f"{name}.raw.net.xml"
     log: list[str] = []
     first = ["netconvert", *inputs, *options, *COMMON_OPTIONS, *extra_options, "--output-file", str(raw)]
@@ -194,9 +245,17 @@ def build_net(
         removed_total += len(stats.outside)
         nxt = work / f"{name}.scc{k}.net.xml"
         cmd = [
-            "netconvert", "--sumo-net-file", str(current), "--remove-edges.input-file", str(remove),
+            "netconvert",
+            "--sumo-net-file",
+            str(current),
+            "--remove-edges.input-file",
+            str(remove),
             # removing edges leaves unused signal states behind; rebuild the programs
-            "--tls.rebuild", "true", *COMMON_OPTIONS, "--output-file", str(nxt),
+            "--tls.rebuild",
+            "true",
+            *COMMON_OPTIONS,
+            "--output-file",
+            str(nxt),
         ]
         commands.append(cmd)
         _netconvert(cmd, current, log, verbose)
@@ -211,9 +270,7 @@ def build_net(
     if removed_total:
         filtered["edges outside the largest strongly connected component (removed)"] = removed_total
     (output_dir / "netconvert.log").write_text("\n".join(log) + "\n")
-    manifest = _manifest(
-        name, kind, source, src_path, net_file, commands, filtered, time.perf_counter() - t0
-    )
+    manifest = _manifest(name, kind, source, src_path, net_file, commands, filtered, time.perf_counter() - t0)
     manifest.write(output_dir / "manifest.json")
     for p in work.glob("*.net.xml"):
         p.unlink()
@@ -460,7 +517,8 @@ def _netconvert(cmd: list[str], source: Path, log: list[str], verbose: bool) -> 
     if proc.returncode != 0:
         errors = [ln for ln in proc.stderr.splitlines() if ln.startswith("Error")] or proc.stderr.splitlines()
         raise NetworkError(
-            f"netconvert could not convert {source}: " + " | ".join(errors[-5:])
+            f"netconvert could not convert {source}: "
+            + " | ".join(errors[-5:])
             + "; check the input file (the full command and log are above)"
         )
 
