@@ -5,12 +5,17 @@
 # Build the net and the demand first (from the repository root; both are git-ignored):
 #
 #   prebook-sumo build-net --matsim ../shared/data/manhattan/manhattan_matsim_network.xml \
-#       --output sumo_net/manhattan
+#       --output sumo_net/manhattan --traffic-lights none
 #   prebook-sumo demand --net sumo_net/manhattan/manhattan.net.xml \
 #       --zones ../shared/data/nyc_tlc/taxi_zones \
 #       --empirical ../shared/data/nyc_tlc/trips_sample_2019-03.csv --n 20000 --seed 42 \
 #       --output sumo_net/manhattan/requests_day_20k.csv
 #
+# Why no traffic lights: with the 1,193 guessed, uncoordinated signals SUMO's times scatter
+# widely around the plan (one-hour morning peak: ETA error p90 67 %, 44 % of served customers
+# with a broken promise); without them (speeds calibrated to the TLC factors) the ETA error
+# p90 is 9 % and 98 % of promises hold. For traffic-impact studies build a second net with
+# `--traffic-lights default --output sumo_net/manhattan_tls` and point network.net_file at it.
 # (`python -m prebook_sumo.cli_data ...` runs the same commands.) The first takes ~15 s, the
 # second ~7 s. The day of 20,000 requests is drawn from the empirical hour x pick-up zone x
 # drop-off zone distribution of the 2019-03 TLC sample (~10 % of a Manhattan taxi day, as
