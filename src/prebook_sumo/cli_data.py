@@ -46,6 +46,19 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     c.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE")
     c.set_defaults(func=run_calibrate_fleet)
 
+    h = subparsers.add_parser("horizon-study", help="T_short x T_rev grid: objective and operator time")
+    h.add_argument("config", nargs="?", type=Path, help="scenario YAML (default: configs/demo.yaml)")
+    h.add_argument(
+        "--values",
+        type=float,
+        nargs="+",
+        default=[360, 540, 720, 900, 1080],
+        help="horizon values [s] for both axes (pairs with T_rev >= T_short)",
+    )
+    h.add_argument("--output", type=Path, default=Path("output/horizon_study"))
+    h.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE")
+    h.set_defaults(func=run_horizon)
+
     p = subparsers.add_parser(
         "build-net",
         help="build a SUMO net from OSM, MATSim or a place name",
@@ -221,4 +234,13 @@ def run_calibrate_fleet(args: argparse.Namespace) -> int:
         )
         return 1
     print(f"smallest fleet reaching {args.target:.0%}: {best} (curve in {args.output / 'fleet_curve.csv'})")
+    return 0
+
+
+def run_horizon(args: argparse.Namespace) -> int:
+    from prebook_sumo.horizon_study import run_horizon_study
+
+    table = run_horizon_study(args.config, list(args.overrides), args.output, args.values)
+    print(table.to_string(index=False))
+    print(f"table and heat maps in {args.output}")
     return 0
