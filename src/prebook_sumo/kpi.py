@@ -87,13 +87,17 @@ def distance_split(stops: pd.DataFrame, odometers: dict[str, float]) -> dict[str
 def edge_traffic(edgedata: Path, top: int = 10) -> dict[str, Any]:
     """All vehicles' km on the network and the busiest edges (by vehicles entered) from
     SUMO's edgeData."""
-    entered: dict[str, float] = {}
+    entered: dict[str, float] = {}  # junction-internal lanes are folded out of the ranking
     vkm = 0.0
     for _, el in ET.iterparse(edgedata):
         if el.tag == "edge":
             eid = el.get("id", "")
-            entered[eid] = entered.get(eid, 0.0) + float(el.get("entered", 0) or 0)
-            vkm += float(el.get("speed", 0) or 0) * float(el.get("sampledSeconds", 0) or 0) / 1000
+            if not eid.startswith(":"):
+                entered[eid] = entered.get(eid, 0.0) + float(el.get("entered", 0) or 0)
+            if el.get("distance") is not None:  # driven metres (SUMO >= 1.20)
+                vkm += float(el.get("distance") or 0) / 1000
+            else:
+                vkm += float(el.get("speed", 0) or 0) * float(el.get("sampledSeconds", 0) or 0) / 1000
             el.clear()
     busiest = sorted(entered.items(), key=lambda kv: -kv[1])[:top]
     return {"all_vehicles_km": vkm, "busiest_edges": [{"edge": e, "entered": n} for e, n in busiest]}

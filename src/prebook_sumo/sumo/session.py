@@ -252,7 +252,7 @@ class SumoSession:
             f'  <vType id="{FLEET_VTYPE}" vClass="passenger" personCapacity="4" speedDev="0" sigma="0" '
             f'decel="{DECEL}"/>\n'
             f'  <edgeData id="fleet_edges" file="{self.output_dir / "edgedata.xml"}" '
-            f'period="{self.edgedata_period:g}" excludeEmpty="true"/>\n'
+            f'period="{self.edgedata_period:g}" excludeEmpty="true" withInternal="true"/>\n'
             "</additional>\n"
         )
         return path
