@@ -161,3 +161,29 @@ def test_only_the_sumo_package_imports_libsumo():
         if "import libsumo" in text or "import traci" in text or "from traci" in text:
             offenders.append(str(f))
     assert not offenders
+
+
+def test_mixed_operation_day_keeps_every_prebooking(tmp_path: Path):
+    """FBO + Alonso-Mora + repositioning with 25 % pre-booked: every accepted pre-booking
+    is served in SUMO and the audit passes."""
+    cfg = load_config(
+        DEMO_CONFIG,
+        [
+            "simulation.end=1800",
+            "demand.prebooking_share=0.25",
+            "operator.prebooking=fbo",
+            "operator.online=alonso_mora",
+            "operator.repositioning=true",
+            "operator.fbo.time_limit=5",
+        ],
+    )
+    result = run(cfg, tmp_path, progress=False)
+    report = audit_run(tmp_path)
+    assert report.strict_ok, report.summary(strict=True)
+    req = pd.read_csv(tmp_path / "requests.csv")
+    pre = req[req["kind"] == "prebooked"]
+    assert len(pre) > 0
+    accepted = pre[pre["status"] != "rejected"]
+    assert (accepted["status"] == "served").all()
+    assert result.kpis["by_kind"]["prebooked"]["served"] == len(accepted)
+    assert result.kpis["promises"]["by_kind"]["prebooked"]["kept_share"] == 1.0

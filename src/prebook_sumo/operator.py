@@ -13,9 +13,10 @@ It owns the answers given to customers and wraps the pure planners chosen in the
 
 Before planning, the limits of accepted requests whose promise SUMO's real traffic has
 already broken are widened to what their current plan achieves (see
-:func:`~prebook_sumo.schedule.relax_to_plan`), so the current plan is always a feasible
-candidate and no accepted customer is ever dropped; the outcome is checked after every
-batch.
+:func:`~prebook_sumo.schedule.relax_to_plan`) and such requests are pinned to their
+vehicle, so the current plan is always a feasible candidate, no accepted customer is ever
+dropped, and no other vehicle may use the widened window; the outcome is checked after
+every batch.
 """
 
 from __future__ import annotations
@@ -224,8 +225,11 @@ class Operator:
             states.append(state)
             visible[v.id] = split.visible
             tails[v.id] = split.tail
-            if split.pinned:
-                pinned[v.id] = split.pinned
+            # a request that real traffic already made late keeps its vehicle: its widened
+            # limit describes this vehicle's plan, not a licence for any other vehicle
+            late = frozenset(widened) - {ob.request_id for ob in v.onboard}
+            if split.pinned or late:
+                pinned[v.id] = split.pinned | late
         problem = OnlineProblem(t, tuple(states), visible, tuple(new), trips, pinned)
         decision = self.online(problem, self.oracle, self.params)
         full = {vid: tuple(decision.plans[vid]) + tails[vid] for vid in visible}
