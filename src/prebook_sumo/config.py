@@ -114,7 +114,9 @@ class AlonsoMoraConfig:
     candidate_vehicles: int = _f(
         0, "consider only this many nearest vehicles per request (0: all that can reach it)", **_range(0)
     )
-    solver: Literal["cpsat", "highs", "scip"] = _f("cpsat", "solver of the assignment ILP")
+    solver: Literal["cpsat", "highs", "scip"] = _f(
+        "highs", "solver of the assignment ILP (highs: fastest in benchmarks/bench_online.py)"
+    )
     time_limit: float = _f(10.0, "solver time limit per batch [s]", **_range(0, lo_open=True))
     num_workers: int = _f(2, "solver threads", **_range(1, 64))
 
