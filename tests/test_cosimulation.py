@@ -187,3 +187,15 @@ def test_mixed_operation_day_keeps_every_prebooking(tmp_path: Path):
     assert (accepted["status"] == "served").all()
     assert result.kpis["by_kind"]["prebooked"]["served"] == len(accepted)
     assert result.kpis["promises"]["by_kind"]["prebooked"]["kept_share"] == 1.0
+
+
+def test_alonso_mora_not_worse_than_insertion(tmp_path: Path):
+    """With the same seed, Alonso-Mora serves at least as many customers as insertion and
+    its realized objective is not worse."""
+    kpis = {}
+    for online in ("insertion", "alonso_mora"):
+        cfg = load_config(DEMO_CONFIG, [*SHORT, f"operator.online={online}", "fleet.size=12"])
+        kpis[online] = run(cfg, tmp_path / online, progress=False).kpis
+        assert audit_run(tmp_path / online).strict_ok
+    assert kpis["alonso_mora"]["served"] >= kpis["insertion"]["served"]
+    assert kpis["alonso_mora"]["objective_eur"] <= kpis["insertion"]["objective_eur"]
