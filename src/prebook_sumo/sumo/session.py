@@ -70,7 +70,8 @@ class SumoSession:
         gui: bool = False,
     ) -> None:
         self.net_file = Path(net_file)
-        self.output_dir = Path(output_dir)
+        # absolute: SUMO resolves file names in an additional file relative to that file
+        self.output_dir = Path(output_dir).resolve()
         self.begin = begin
         self.step_length = step_length
         self.seed = seed

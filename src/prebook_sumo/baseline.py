@@ -1,0 +1,430 @@
+"""Peer baseline: the same scenario served by SUMO's built-in taxi dispatchers.
+
+The scenario is built exactly as in :mod:`prebook_sumo.simulation` (same net, seed,
+requests, fleet size, seeded initial positions, capacity, boarding time, max wait), but
+SUMO's taxi device plans the fleet (``greedy``, ``greedyClosest``, ``greedyShared`` or
+``routeExtension``, called every ``operator.delta_t`` unless ``dispatch_period`` is
+given). The outputs are those of our runs (``requests.csv``, ``vehicle_stops.csv``,
+``vehicle_odometers.csv``, ``kpis.json`` by :func:`prebook_sumo.kpi.compute_kpis`,
+``config.resolved.yaml``, ``tripinfo.xml``, ``edgedata.xml``) plus ``baseline.json``
+(dispatcher and how the service rules were mapped), so ``prebook-sumo audit`` and
+``prebook-sumo compare`` read them.
+
+How our service rules map onto SUMO (also written to ``baseline.json``):
+
+* **Max wait**: SUMO has no deadline for taxi reservations. A customer who has not
+  boarded by ``t_e + max_wait`` is removed from SUMO (``person.remove``, its reservation
+  goes with it) and counts as *rejected* with ``answer_time`` = that deadline. Removal
+  happens at the end of the last step in which boarding is still on time (boarding is
+  checked first), so no pick-up is late. Cancelling an assigned reservation can leave
+  SUMO's taxi without a stop at the end of its route (SUMO would remove it); such taxis
+  are given an idle parking stop on the next edge (:meth:`TaxiSession.keep_in_service`).
+* **Pre-booking**: SUMO has none; a pre-booked customer appears (and books) at its
+  earliest pick-up time ``t_e`` like an on-demand customer. ``request_time`` stays 0 in
+  ``requests.csv``.
+* **Boarding**: the taxi device's ``pickUpDuration``/``dropOffDuration`` = boarding time
+  per stop (not per customer: a shared pick-up of two customers takes one boarding time).
+  ``pickup_time`` = when SUMO puts the customer in the taxi (= arrival at the stop, the
+  customers' ``boardingDuration`` is 0); ``dropoff_time`` = arrival at the drop-off stop.
+* **Detour**: not enforced by SUMO's dispatchers (``greedyShared`` only bounds the loss of
+  customers already on board by its ``absLossThreshold``/``relLossThreshold``
+  parameters). Detours are reported as they are, so the audit may flag violations: they
+  are a property of the dispatcher, not of the bookkeeping.
+* **Answers**: SUMO gives none; ``answer_time`` of a served customer is the first step in
+  which SUMO showed its reservation as assigned to a taxi (or the pick-up time if the
+  assignment and the pick-up fell in the same step).
+* **Plans**: SUMO's plans are not visible, so ``plan_time``/``planned_arrival`` are empty
+  and the ETA-error KPIs are null.
+"""
+
+from __future__ import annotations
+
+import heapq
+import json
+import logging
+import math
+import random
+import time
+from dataclasses import dataclass, field
+from importlib import metadata
+from pathlib import Path
+from typing import Any
+
+from prebook_sumo.config import Config
+from prebook_sumo.errors import ConfigError
+from prebook_sumo.model import RequestId, RequestKind, TripSpec, VehicleId
+from prebook_sumo.network import SumoNetwork, TravelTimeFactors, read_travel_time_factors
+from prebook_sumo.outputs import RequestRecord, RunOutputs, StopRecord
+from prebook_sumo.schedule import make_trip
+from prebook_sumo.simulation import RunResult, initial_positions, load_requests
+from prebook_sumo.sumo.taxi import DISPATCHERS, Customer, TaxiSession, TaxiSetup
+
+log = logging.getLogger(__name__)
+
+BASELINE_FILE = "baseline.json"
+WATCH_STEPS = 3  # steps after a cancellation or a stop end in which a taxi is checked
+
+
+@dataclass
+class _OpenStop:
+    """A stop SUMO's taxi is performing now; boardings/alightings are attached to it."""
+
+    edge: str
+    offset: float
+    arrival: float
+    odometer: float
+    boarded: list[RequestId] = field(default_factory=list)
+    alighted: list[RequestId] = field(default_factory=list)
+
+
+class BaselineRun:
+    """One run of a SUMO taxi dispatcher on the scenario of a config; then :meth:`run`."""
+
+    def __init__(
+        self,
+        cfg: Config,
+        dispatcher: str,
+        output_dir: Path | None = None,
+        *,
+        progress: bool | None = None,
+        dispatch_period: float | None = None,
+        dispatch_params: str = "",
+    ) -> None:
+        if dispatcher not in DISPATCHERS:
+            raise ConfigError(
+                f"--dispatcher {dispatcher!r} is unknown; choose one of {', '.join(DISPATCHERS)}"
+            )
+        if dispatch_period is not None and dispatch_period < cfg.simulation.step_length:
+            raise ConfigError(
+                f"--dispatch-period {dispatch_period:g} must be >= simulation.step_length "
+                f"{cfg.simulation.step_length:g}"
+            )
+        self.cfg = cfg
+        self.dispatcher = dispatcher
+        self.dispatch_period = dispatch_period if dispatch_period is not None else cfg.operator.delta_t
+        self.dispatch_params = dispatch_params
+        self.output_dir = Path(output_dir or cfg.output.dir)
+        self.progress = cfg.output.progress if progress is None else progress
+        self.params = cfg.service_params
+        factors = (
+            read_travel_time_factors(cfg.network.factors_file)
+            if cfg.network.factors_file is not None
+            else TravelTimeFactors.constant(cfg.network.travel_time_factor)
+        )
+        self.network = SumoNetwork(
+            cfg.network.net_file,
+            factors,
+            minor_link_penalty=cfg.network.minor_link_penalty,
+            leg_overhead=cfg.network.leg_overhead,
+        )
+        # the same random sequence as CoSimulation: requests first, then start positions
+        rng = random.Random(cfg.simulation.seed)
+        requests = load_requests(cfg, self.network, rng)
+        self.trips: dict[RequestId, TripSpec] = {
+            r.id: make_trip(r, self.network, self.params) for r in requests
+        }
+        self.records = {rid: RequestRecord.of(trip, self.params) for rid, trip in self.trips.items()}
+        self.start_positions = initial_positions(self.network, cfg.fleet.size, rng)
+        self.vehicle_ids: list[VehicleId] = [f"v{k:03d}" for k in range(cfg.fleet.size)]
+        self.sumo_seconds = 0.0
+        self.teleports = 0
+        self.removed_while_assigned = 0
+        self.idle_repairs = 0
+
+    # -- main loop -----------------------------------------------------------------------
+    def run(self) -> RunResult:
+        cfg, sim = self.cfg, self.cfg.simulation
+        wall0 = time.perf_counter()
+        outputs = RunOutputs(self.output_dir, cfg, self.params)
+        self._write_note()
+        session = TaxiSession(
+            cfg.network.net_file,
+            self.output_dir,
+            TaxiSetup(
+                dispatcher=self.dispatcher,
+                dispatch_period=self.dispatch_period,
+                capacity=cfg.fleet.capacity,
+                boarding_time=self.params.boarding_time,
+                speed_factor=self._speed_factor(sim.start),
+                dispatch_params=self.dispatch_params,
+            ),
+            self._customers(),
+            begin=sim.start,
+            step_length=sim.step_length,
+            seed=sim.seed,
+            edgedata_period=cfg.output.edgedata_period,
+        )
+        deadlines = [(tr.earliest_pickup + self.params.max_wait, rid) for rid, tr in self.trips.items()]
+        heapq.heapify(deadlines)
+        open_stops: dict[VehicleId, _OpenStop] = {}
+        onboard: dict[VehicleId, set[RequestId]] = {vid: set() for vid in self.vehicle_ids}
+        assigned_at: dict[RequestId, float] = {}
+        appear = sorted((tr.earliest_pickup, rid) for rid, tr in self.trips.items())
+        cursor = 0
+        waiting: set[RequestId] = set()
+        watch: dict[VehicleId, int] = {}  # taxis to check for a failed idle stop
+        interrupted = False
+        bar = None
+        t = sim.start
+        odometers: dict[VehicleId, float] = {}
+        try:
+            session.start()
+            for vid, p in zip(self.vehicle_ids, self.start_positions, strict=True):
+                session.add_taxi(vid, p.edge, p.offset)
+            if self.progress:
+                from tqdm import tqdm
+
+                bar = tqdm(total=sim.end + sim.drain - sim.start, unit="sim s", mininterval=1.0)
+            horizon = sim.end + sim.drain
+            last_hour = int(sim.start // 3600)
+            while t < horizon:
+                if t >= sim.end and not self._open_customers():
+                    break
+                s0 = time.perf_counter()
+                t = session.step()
+                self.sumo_seconds += time.perf_counter() - s0
+                self.teleports += session.teleports()
+                if int(t // 3600) != last_hour:
+                    last_hour = int(t // 3600)
+                    self._calibrate(session, t)
+                for vid in session.stops_started():
+                    if vid in onboard:
+                        if vid in open_stops:  # SUMO aborted the previous stop silently
+                            self._track_passengers(session, vid, t, open_stops, onboard, assigned_at)
+                            self._log_stop(outputs, vid, open_stops.pop(vid), t, len(onboard[vid]))
+                        edge, pos = session.position(vid)
+                        open_stops[vid] = _OpenStop(edge, pos, t, session.odometer(vid))
+                        log.debug("t=%s %s stop started at %s %.2f", t, vid, edge, pos)
+                ended = [vid for vid in session.stops_ended() if vid in onboard]
+                for vid in {*open_stops, *ended}:
+                    self._track_passengers(session, vid, t, open_stops, onboard, assigned_at)
+                for vid in ended:
+                    stop = open_stops.pop(vid, None)
+                    log.debug("t=%s %s stop ended (%s)", t, vid, stop)
+                    if stop is not None:
+                        self._log_stop(outputs, vid, stop, t, len(onboard[vid]))
+                while cursor < len(appear) and appear[cursor][0] <= t:
+                    waiting.add(appear[cursor][1])
+                    cursor += 1
+                waiting = {rid for rid in waiting if self.records[rid].status == "pending"}
+                if waiting - assigned_at.keys():
+                    for pid in session.assigned_customers():
+                        assigned_at.setdefault(pid, t)
+                if self._enforce_deadlines(session, deadlines, t, assigned_at):
+                    watch.update(dict.fromkeys(onboard, WATCH_STEPS))
+                watch.update(dict.fromkeys(ended, WATCH_STEPS))
+                for vid in list(watch):
+                    watch[vid] -= 1
+                    if watch[vid] <= 0:
+                        del watch[vid]
+                    if vid not in open_stops or session.is_stopped(vid):
+                        pass
+                    else:  # a stop SUMO ended without reporting it (cancelled customer)
+                        self._track_passengers(session, vid, t, open_stops, onboard, assigned_at)
+                        self._log_stop(outputs, vid, open_stops.pop(vid), t, len(onboard[vid]))
+                    if vid not in open_stops and session.keep_in_service(vid):
+                        self.idle_repairs += 1
+                        log.debug("t=%s %s: parked by us (SUMO's idle stop failed)", t, vid)
+                if bar is not None:
+                    bar.n = min(t - sim.start, bar.total)
+                    bar.set_postfix(self._counts(), refresh=False)
+                    bar.update(0)
+        except KeyboardInterrupt:
+            interrupted = True
+            log.warning("interrupted at t=%s: writing partial outputs", t)
+        finally:
+            if bar is not None:
+                bar.close()
+            try:
+                for vid, stop in open_stops.items():  # services still in progress at the end
+                    if stop.boarded or stop.alighted:
+                        self._log_stop(outputs, vid, stop, t, len(onboard[vid]))
+                present = session.present()
+                odometers = {vid: session.odometer(vid) for vid in self.vehicle_ids if vid in present}
+            except Exception as exc:  # SUMO may already be gone after an error
+                log.warning("could not read the final fleet state from SUMO: %s", exc)
+            session.close()
+        wall = time.perf_counter() - wall0
+        if self.removed_while_assigned:
+            log.info(
+                "%d customers were removed at their deadline while assigned to a taxi",
+                self.removed_while_assigned,
+            )
+        kpis = outputs.write(
+            records=self.records,
+            odometers=odometers,
+            wall_seconds=wall,
+            sumo_seconds=self.sumo_seconds,
+            operator_seconds=math.nan,  # SUMO's dispatcher runs inside the SUMO step
+            batches=int((t - sim.start) // self.dispatch_period),
+            teleports=self.teleports,
+            repositionings=0,
+            push_errors=0,
+            interrupted=interrupted,
+            network=self.network,
+        )
+        self._write_note(
+            removed_while_assigned=self.removed_while_assigned, idle_stop_repairs=self.idle_repairs
+        )
+        if interrupted:
+            raise KeyboardInterrupt
+        return RunResult(self.output_dir, kpis)
+
+    # -- per step ----------------------------------------------------------------------
+    def _track_passengers(
+        self,
+        session: TaxiSession,
+        vid: VehicleId,
+        t: float,
+        open_stops: dict[VehicleId, _OpenStop],
+        onboard: dict[VehicleId, set[RequestId]],
+        assigned_at: dict[RequestId, float],
+    ) -> None:
+        now = set(session.passengers(vid))
+        before = onboard[vid]
+        if now == before:
+            return
+        stop = open_stops.get(vid)
+        if stop is None:  # SUMO moved customers outside a stop it reported: log one here
+            log.warning("vehicle %s changed passengers outside a reported stop (t=%s)", vid, t)
+            edge, pos = session.position(vid)
+            stop = open_stops[vid] = _OpenStop(edge, pos, t, session.odometer(vid))
+        log.debug("t=%s %s passengers %s -> %s", t, vid, sorted(before), sorted(now))
+        for pid in sorted(now - before):
+            rec = self.records.get(pid)
+            if rec is None:
+                continue
+            rec.accept(min(assigned_at.get(pid, t), t))
+            rec.pick_up(vid, arrival=stop.arrival, pickup_time=t)
+            stop.boarded.append(pid)
+        for pid in sorted(before - now):
+            rec = self.records.get(pid)
+            if rec is None:
+                continue
+            rec.drop_off(dropoff_time=stop.arrival)
+            stop.alighted.append(pid)
+        onboard[vid] = now
+
+    def _log_stop(self, outputs: RunOutputs, vid: VehicleId, stop: _OpenStop, t: float, occ: int) -> None:
+        if not stop.boarded and not stop.alighted:
+            return  # an idle stop, or a pick-up whose customer was removed at the deadline
+        kind = "+".join(k for k, ids in (("pickup", stop.boarded), ("dropoff", stop.alighted)) if ids)
+        outputs.add_stop(
+            StopRecord(
+                vehicle=vid,
+                edge=stop.edge,
+                offset=stop.offset,
+                arrival=stop.arrival,
+                departure=t,
+                kind=kind,
+                boarded=tuple(stop.boarded),
+                alighted=tuple(stop.alighted),
+                occupancy_after=occ,
+                odometer=stop.odometer,
+                plan_time=math.nan,
+                planned_arrival=math.nan,
+            )
+        )
+
+    def _enforce_deadlines(
+        self,
+        session: TaxiSession,
+        deadlines: list[tuple[float, RequestId]],
+        t: float,
+        assigned_at: dict[RequestId, float],
+    ) -> bool:
+        """Remove customers whose deadline passed unboarded; True if any was removed."""
+        removed = False
+        step = self.cfg.simulation.step_length
+        while deadlines and deadlines[0][0] < t + step:  # boarding next step would be late
+            deadline, rid = heapq.heappop(deadlines)
+            rec = self.records[rid]
+            if rec.status != "pending":
+                continue  # boarded in time
+            session.remove_customer(rid)
+            log.debug("t=%s removed %s at its deadline (assigned: %s)", t, rid, rid in assigned_at)
+            rec.reject(deadline)
+            removed = True
+            if rid in assigned_at:
+                self.removed_while_assigned += 1
+        return removed
+
+    # -- helpers -----------------------------------------------------------------------
+    def _customers(self) -> list[Customer]:
+        return [
+            Customer(
+                id=rid,
+                depart=tr.earliest_pickup,
+                origin=tr.request.origin.edge,
+                origin_pos=tr.request.origin.offset,
+                destination=tr.request.destination.edge,
+                destination_pos=tr.request.destination.offset,
+            )
+            for rid, tr in self.trips.items()
+        ]
+
+    def _speed_factor(self, t: float) -> float:
+        if not self.cfg.network.calibrate_sumo:
+            return 1.0
+        return 1.0 / self.network.factors.at(t)
+
+    def _calibrate(self, session: TaxiSession, t: float) -> None:
+        """Hourly travel-time factors: the same speed factor as our co-simulation."""
+        if self.cfg.network.factors_file is None or not self.cfg.network.calibrate_sumo:
+            return
+        for vid in session.present() & set(self.vehicle_ids):
+            session.set_speed_factor(vid, self._speed_factor(t))
+
+    def _open_customers(self) -> bool:
+        return any(r.status in ("pending", "onboard") for r in self.records.values())
+
+    def _counts(self) -> dict[str, int]:
+        served = sum(r.status == "served" for r in self.records.values())
+        rejected = sum(r.status == "rejected" for r in self.records.values())
+        return {"served": served, "rejected": rejected}
+
+    def _write_note(self, **extra: Any) -> None:
+        kinds = {k.value: sum(t.request.kind is k for t in self.trips.values()) for k in RequestKind}
+        note = {
+            "operator": f"sumo:{self.dispatcher}",
+            "dispatcher": self.dispatcher,
+            "dispatch_period_s": self.dispatch_period,
+            "dispatch_params": self.dispatch_params,
+            "sumo_version": _sumo_version(),
+            "requests_by_kind": kinds,
+            "max_wait": "customers not boarded by t_e + max_wait are removed (person.remove) and "
+            "count as rejected at that deadline; taxis SUMO then leaves without a stop get an idle "
+            "parking stop on the next edge (idle_stop_repairs)",
+            "prebooking": "SUMO has no pre-booking: pre-booked customers appear and book at t_e",
+            "boarding": "taxi device pickUpDuration = dropOffDuration = service.boarding_time per stop",
+            "detour": "not enforced by SUMO's dispatchers; reported as is",
+            **extra,
+        }
+        self.output_dir.mkdir(parents=True, exist_ok=True)
+        (self.output_dir / BASELINE_FILE).write_text(json.dumps(note, indent=2))
+
+
+def _sumo_version() -> str:
+    try:
+        return metadata.version("eclipse-sumo")
+    except metadata.PackageNotFoundError:
+        return "unknown"
+
+
+def run_baseline(
+    cfg: Config,
+    dispatcher: str,
+    output_dir: Path | None = None,
+    *,
+    progress: bool | None = None,
+    dispatch_period: float | None = None,
+    dispatch_params: str = "",
+) -> RunResult:
+    return BaselineRun(
+        cfg,
+        dispatcher,
+        output_dir,
+        progress=progress,
+        dispatch_period=dispatch_period,
+        dispatch_params=dispatch_params,
+    ).run()

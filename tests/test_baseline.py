@@ -1,0 +1,140 @@
+"""SUMO's own taxi dispatchers on the demo scenario: same inputs, auditable outputs."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import random
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+from prebook_sumo.audit import audit_run
+from prebook_sumo.baseline import BaselineRun, run_baseline
+from prebook_sumo.config import load_config
+from prebook_sumo.errors import ConfigError
+from prebook_sumo.outputs import REQUEST_COLUMNS, STOP_COLUMNS
+from prebook_sumo.simulation import initial_positions, load_requests
+
+from conftest import DEMO_CONFIG
+
+pytestmark = pytest.mark.sumo
+
+SHORT = ["simulation.end=900", "output.progress=false"]
+DISPATCHERS = ("greedy", "greedyClosest", "greedyShared", "routeExtension")
+
+
+@pytest.fixture(scope="module")
+def runs(tmp_path_factory) -> dict[str, Path]:
+    """One short run per dispatcher, shared by the tests of this module."""
+    out = {}
+    cfg = load_config(DEMO_CONFIG, SHORT)
+    for d in DISPATCHERS:
+        path = tmp_path_factory.mktemp(f"sumo_{d}")
+        run_baseline(cfg, d, path, progress=False)
+        out[d] = path
+    return out
+
+
+@pytest.mark.parametrize("dispatcher", DISPATCHERS)
+def test_dispatcher_run_passes_audit(runs, dispatcher: str):
+    """Each SUMO dispatcher serves customers and its outputs pass the audit."""
+    path = runs[dispatcher]
+    report = audit_run(path)
+    assert report.ok, report.summary()
+    kpis = json.loads((path / "kpis.json").read_text())
+    assert kpis["served"] > 0
+    req = pd.read_csv(path / "requests.csv")
+    assert tuple(req.columns) == REQUEST_COLUMNS
+    assert tuple(pd.read_csv(path / "vehicle_stops.csv").columns) == STOP_COLUMNS
+    assert set(req["status"]) <= {"served", "rejected", "unfinished"}
+    for name in ("tripinfo.xml", "edgedata.xml", "config.resolved.yaml", "vehicle_odometers.csv"):
+        assert (path / name).is_file()
+    note = json.loads((path / "baseline.json").read_text())
+    assert note["dispatcher"] == dispatcher
+
+
+@pytest.mark.parametrize("dispatcher", DISPATCHERS)
+def test_whole_fleet_stays_in_service(runs, dispatcher: str):
+    """No taxi leaves SUMO: every fleet vehicle has a final odometer reading."""
+    odo = pd.read_csv(runs[dispatcher] / "vehicle_odometers.csv")
+    assert sorted(odo["vehicle"]) == [f"v{k:03d}" for k in range(20)]
+
+
+def test_same_requests_and_start_positions_as_our_run():
+    """The baseline builds the scenario of CoSimulation: one seeded rng, requests first,
+    then the fleet's start positions."""
+    cfg = load_config(DEMO_CONFIG, [*SHORT, "demand.prebooking_share=0.25"])
+    base = BaselineRun(cfg, "greedy", Path("unused"), progress=False)
+    rng = random.Random(cfg.simulation.seed)
+    requests = load_requests(cfg, base.network, rng)
+    assert [t.request for t in base.trips.values()] == requests
+    assert base.start_positions == initial_positions(base.network, cfg.fleet.size, rng)
+    assert any(r.kind.value == "prebooked" for r in requests)
+
+
+def test_max_wait_is_enforced(tmp_path: Path):
+    """With too few taxis, customers are rejected at t_e + max wait and none is picked up later."""
+    cfg = load_config(DEMO_CONFIG, [*SHORT, "fleet.size=3", "service.max_wait=300"])
+    result = run_baseline(cfg, "greedy", tmp_path, progress=False)
+    req = pd.read_csv(tmp_path / "requests.csv")
+    rejected = req[req["status"] == "rejected"]
+    assert len(rejected) > 0 and result.kpis["served"] > 0
+    assert (rejected["answer_time"] == rejected["earliest_pickup"] + 300).all()
+    picked = req[req["pickup_time"].notna()]
+    assert (picked["pickup_time"] <= picked["latest_pickup"]).all()
+    assert audit_run(tmp_path).ok
+    assert len(pd.read_csv(tmp_path / "vehicle_odometers.csv")) == 3
+
+
+def test_prebooked_customers_book_at_earliest_pickup(tmp_path: Path):
+    """Pre-booked customers appear in SUMO at t_e: never picked up before it."""
+    cfg = load_config(DEMO_CONFIG, [*SHORT, "demand.prebooking_share=0.5"])
+    run_baseline(cfg, "greedyShared", tmp_path, progress=False)
+    req = pd.read_csv(tmp_path / "requests.csv")
+    pre = req[(req["kind"] == "prebooked") & (req["status"] == "served")]
+    assert len(pre) > 0
+    assert (pre["pickup_time"] >= pre["earliest_pickup"]).all()
+    assert audit_run(tmp_path).ok
+
+
+def test_unknown_dispatcher_is_a_config_error():
+    """A dispatcher SUMO does not have is refused before anything runs."""
+    cfg = load_config(DEMO_CONFIG, SHORT)
+    with pytest.raises(ConfigError, match="greedyShared"):
+        BaselineRun(cfg, "alonso_mora", Path("unused"))
+
+
+def test_cli_baseline_subcommand(tmp_path: Path, capsys):
+    """`prebook-sumo baseline` runs, prints the summary and the audit, exit code 0."""
+    from prebook_sumo.cli_baseline import register
+
+    parser = argparse.ArgumentParser()
+    register(parser.add_subparsers(dest="command", required=True))
+    args = parser.parse_args(
+        [
+            "baseline",
+            str(DEMO_CONFIG),
+            "--dispatcher",
+            "greedyClosest",
+            "--output",
+            str(tmp_path),
+            "--set",
+            "simulation.end=600",
+            "--quiet",
+        ]
+    )
+    assert args.func(args) == 0
+    out = capsys.readouterr().out
+    assert "SUMO greedyClosest: served" in out and "PASSED" in out
+
+
+def test_random_sequence_is_independent_of_global_random():
+    """The scenario depends only on the seed, not on the global random state."""
+    cfg = load_config(DEMO_CONFIG, SHORT)
+    random.seed(1)
+    a = BaselineRun(cfg, "greedy", Path("unused")).start_positions
+    random.seed(2)
+    b = BaselineRun(cfg, "greedy", Path("unused")).start_positions
+    assert a == b
