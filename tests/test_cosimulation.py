@@ -199,3 +199,21 @@ def test_alonso_mora_not_worse_than_insertion(tmp_path: Path):
         assert audit_run(tmp_path / online).strict_ok
     assert kpis["alonso_mora"]["served"] >= kpis["insertion"]["served"]
     assert kpis["alonso_mora"]["objective_eur"] <= kpis["insertion"]["objective_eur"]
+
+
+def test_speed_calibration_holds_with_prebookings(tmp_path: Path):
+    """With a travel-time factor, every fleet vehicle (also those pulling out of a parking
+    stop) follows the calibrated speed: SUMO's arrivals match the plan (median within 5 %)."""
+    cfg = load_config(
+        DEMO_CONFIG,
+        [
+            "simulation.end=1200",
+            "network.travel_time_factor=2.5",
+            "demand.prebooking_share=0.25",
+            "operator.online=insertion",
+            "operator.prebooking=insertion",
+        ],
+    )
+    k = run(cfg, tmp_path, progress=False).kpis
+    assert abs(k["eta_error"]["relative_median"]) < 0.05
+    assert audit_run(tmp_path).ok

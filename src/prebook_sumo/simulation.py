@@ -579,7 +579,9 @@ class CoSimulation:
         if self.calibration is None:
             return
         s = self.calibration.speed_factor_for(self.network.factors.at(t))
-        for vid in self._s().present() & self.vehicles.keys():
+        # every fleet vehicle, not just those on a lane: a vehicle pulling out of a
+        # parking stop is missing from SUMO's vehicle list but must get the factor too
+        for vid in self.vehicles:
             self._s().set_speed_factor(vid, s)
 
     def _open_customers(self) -> bool:
