@@ -1,0 +1,278 @@
+"""The offline pre-booking planners, Insertion (I) and FBO, through one parametrised suite,
+plus planner-specific checks and a smoke run of the study tool."""
+
+from __future__ import annotations
+
+import random
+from collections import Counter
+
+import pytest
+
+from prebook_sumo.config import FboConfig, InsertionConfig
+from prebook_sumo.model import Request, RequestKind, StopKind, VehicleState
+from prebook_sumo.offline.fbo import (
+    EndState,
+    FboPlanner,
+    _is_solution,
+    batch_bundles,
+    connection_edges,
+    greedy_chains,
+    make_batches,
+    solve_window,
+)
+from prebook_sumo.offline.insertion import InsertionPlanner, VehiclePlan, fast_best_insertion
+from prebook_sumo.schedule import best_insertion, evaluate, make_trip
+
+from fakes import PARAMS, PlaneOracle, pos, random_request, random_vehicle
+
+ORACLE = PlaneOracle(speed=10.0)
+
+PLANNERS = {
+    "insertion": lambda: InsertionPlanner(InsertionConfig(n_insert_max_v=25)),
+    "insertion_1": lambda: InsertionPlanner(InsertionConfig(n_insert_max_v=1)),
+    "fbo": lambda: FboPlanner(FboConfig(n_batch_c=1, n_batch_max_s=4, time_limit=5.0)),
+    "fbo_one_window": lambda: FboPlanner(FboConfig(n_batch_c=10, n_batch_max_s=3, time_limit=5.0)),
+}
+
+
+def prebooking(rid: str, t_e: float, o: tuple[float, float], d: tuple[float, float]):
+    return make_trip(Request(rid, RequestKind.PREBOOKED, 0.0, t_e, pos(*o), pos(*d)), ORACLE, PARAMS)
+
+
+def random_instance(seed: int, n_requests: int = 16, n_vehicles: int = 3, horizon: float = 1800.0):
+    rng = random.Random(seed)
+    reqs = [
+        random_request(rng, f"r{i:02d}", round(rng.uniform(0, horizon)), kind=RequestKind.PREBOOKED)
+        for i in range(n_requests)
+    ]
+    trips = [make_trip(r, ORACLE, PARAMS) for r in reqs]
+    vehicles = [random_vehicle(rng, f"v{k}", 0.0) for k in range(n_vehicles)]
+    return trips, vehicles
+
+
+def check_result(result, trips, vehicles):
+    """Independent audit: feasible whole-day schedules, each request at most once."""
+    by_id = {t.id: t for t in trips}
+    assert set(result.schedules) == {v.id for v in vehicles}
+    pickups = Counter()
+    total = 0.0
+    for v in vehicles:
+        stops = result.schedules[v.id]
+        ev = evaluate(v, stops, by_id, ORACLE, PARAMS)
+        assert ev.feasible, ev.reason
+        total += ev.objective
+        pickups.update(s.request_id for s in stops if s.kind is StopKind.PICKUP)
+    assert all(c == 1 for c in pickups.values())
+    assert set(pickups) == result.accepted
+    assert result.accepted | result.rejected == set(by_id)
+    assert not result.accepted & result.rejected
+    assert result.objective == pytest.approx(total)
+    assert result.runtime >= 0
+
+
+# -- the shared suite ------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("make", PLANNERS.values(), ids=PLANNERS.keys())
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_random_instance_is_feasible(make, seed):
+    """Every output schedule passes evaluate over the whole day; requests at most once."""
+    trips, vehicles = random_instance(seed)
+    result = make()(trips, vehicles, ORACLE, PARAMS)
+    check_result(result, trips, vehicles)
+    assert result.accepted  # a planner that serves nothing would pass the audit too
+
+
+@pytest.mark.parametrize("make", PLANNERS.values(), ids=PLANNERS.keys())
+def test_no_requests(make):
+    """No pre-bookings: empty schedules, objective 0."""
+    vehicles = [VehicleState("v0", pos(0, 0), 0.0)]
+    result = make()([], vehicles, ORACLE, PARAMS)
+    assert result.schedules == {"v0": ()}
+    assert result.objective == 0.0
+    assert not result.accepted and not result.rejected
+
+
+@pytest.mark.parametrize("make", PLANNERS.values(), ids=PLANNERS.keys())
+def test_single_request_is_served(make):
+    """One reachable request is accepted, with its pick-up and drop-off."""
+    trip = prebooking("r", 600.0, (1000, 0), (2000, 0))
+    vehicles = [VehicleState("v0", pos(0, 0), 0.0), VehicleState("v1", pos(5000, 5000), 0.0)]
+    result = make()([trip], vehicles, ORACLE, PARAMS)
+    check_result(result, [trip], vehicles)
+    assert result.accepted == {"r"}
+    assert result.objective == pytest.approx(
+        evaluate(vehicles[0], result.schedules["v0"], {"r": trip}, ORACLE, PARAMS).objective
+    )
+    assert result.schedules["v1"] == ()  # the far vehicle drives more for the same customer
+
+
+@pytest.mark.parametrize("make", PLANNERS.values(), ids=PLANNERS.keys())
+def test_unreachable_request_is_rejected(make):
+    """A request no vehicle reaches before its latest pick-up is rejected."""
+    far = prebooking("far", 10.0, (9000, 0), (9500, 0))  # 900 s away, latest pick-up at 370 s
+    ok = prebooking("ok", 100.0, (500, 0), (900, 0))
+    vehicles = [VehicleState("v0", pos(0, 0), 0.0)]
+    result = make()([far, ok], vehicles, ORACLE, PARAMS)
+    check_result(result, [far, ok], vehicles)
+    assert result.rejected == {"far"}
+    assert result.accepted == {"ok"}
+
+
+@pytest.mark.parametrize("make", PLANNERS.values(), ids=PLANNERS.keys())
+def test_pooling_with_one_vehicle(make):
+    """Two simultaneous similar trips both fit one vehicle."""
+    a = prebooking("a", 300.0, (1000, 0), (3000, 0))
+    b = prebooking("b", 310.0, (1100, 0), (3100, 0))
+    vehicles = [VehicleState("v0", pos(0, 0), 0.0)]
+    result = make()([a, b], vehicles, ORACLE, PARAMS)
+    check_result(result, [a, b], vehicles)
+    assert result.accepted == {"a", "b"}
+
+
+@pytest.mark.parametrize("make", PLANNERS.values(), ids=PLANNERS.keys())
+def test_duplicate_request_ids_raise(make):
+    """Bad input is rejected with a message instead of a wrong plan."""
+    a = prebooking("a", 300.0, (1000, 0), (3000, 0))
+    with pytest.raises(ValueError, match="duplicate request id"):
+        make()([a, a], [VehicleState("v0", pos(0, 0), 0.0)], ORACLE, PARAMS)
+
+
+# -- Insertion -------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_fast_insertion_equals_full_check(seed):
+    """The suffix-checked, pruned insertion equals schedule.best_insertion on long schedules."""
+    rng = random.Random(seed)
+    trips, vehicles = random_instance(seed, n_requests=40, n_vehicles=1, horizon=7200.0)
+    by_id = {t.id: t for t in trips}
+    plan = VehiclePlan.build(vehicles[0], (), by_id, ORACLE, PARAMS)
+    checked = 0
+    for trip in sorted(trips, key=lambda t: (t.earliest_pickup, rng.random())):
+        fast = fast_best_insertion(plan, trip, by_id, ORACLE, PARAMS)
+        full = best_insertion(plan.vehicle, plan.stops, trip, by_id, ORACLE, PARAMS)
+        assert (fast is None) == (full is None)
+        if fast is not None:
+            assert fast.evaluation.objective == pytest.approx(full.evaluation.objective, abs=1e-6)
+            plan = VehiclePlan.build(plan.vehicle, fast.schedule, by_id, ORACLE, PARAMS)
+            checked += 1
+    assert checked >= 5 and len(plan.stops) >= 10
+
+
+def test_insertion_tries_only_nearest_vehicles():
+    """With N_insert = 1 only the vehicle expected nearest to the origin is tried."""
+    a = prebooking("a", 300.0, (1000, 0), (1500, 0))
+    b = prebooking("b", 320.0, (1200, 0), (1700, 0))  # shares with a, but v0 is nearest either way
+    vehicles = [VehicleState("v0", pos(900, 0), 0.0), VehicleState("v1", pos(0, 2000), 0.0)]
+    result = InsertionPlanner(InsertionConfig(n_insert_max_v=1))([a, b], vehicles, ORACLE, PARAMS)
+    assert result.schedules["v1"] == ()
+    assert result.accepted == {"a", "b"}
+
+
+# -- FBO -------------------------------------------------------------------------------
+
+
+def myopic_case():
+    """Insertion takes the earliest request, a long trip far away, and then cannot serve
+    the two later short trips next to the vehicle; FBO sees all three."""
+    far = prebooking("far", 300.0, (3000, 0), (6000, 0))
+    b = prebooking("b", 310.0, (0, 0), (0, 500))
+    c = prebooking("c", 320.0, (0, 100), (0, 700))
+    return [far, b, c], [VehicleState("v0", pos(0, 0), 0.0)]
+
+
+def test_fbo_beats_insertion_on_a_myopic_case():
+    """FBO serves two requests where Insertion's first-come choice serves one."""
+    trips, vehicles = myopic_case()
+    ins = InsertionPlanner()(trips, vehicles, ORACLE, PARAMS)
+    fbo = FboPlanner(FboConfig(n_batch_c=2, n_batch_max_s=20, time_limit=5.0))(
+        trips, vehicles, ORACLE, PARAMS
+    )
+    check_result(ins, trips, vehicles)
+    check_result(fbo, trips, vehicles)
+    assert ins.accepted == {"far"}
+    assert fbo.accepted == {"b", "c"}
+    assert fbo.objective < ins.objective
+
+
+def test_bundles_run_identically_when_chained():
+    """A chained schedule's objective is the sum of the connection-graph edge costs."""
+    trips, vehicles = random_instance(3, n_requests=10, n_vehicles=2)
+    by_id = {t.id: t for t in trips}
+    (batch,) = make_batches(trips, 10)
+    bundles = batch_bundles(batch, 0, by_id, ORACLE, PARAMS, max_grade=3, max_bundles=None)
+    states = [EndState(v.id, v.position, v.time) for v in vehicles]
+    edges = connection_edges(states, bundles, ORACLE, PARAMS)
+    sol = solve_window(states, bundles, edges, time_limit=5.0)
+    assert sol.status == "OPTIMAL"
+    total = 0.0
+    for k, path in sol.paths.items():
+        stops = tuple(s for n in path for s in bundles[n].stops)
+        ev = evaluate(vehicles[k], stops, by_id, ORACLE, PARAMS)
+        assert ev.feasible, ev.reason
+        total += ev.objective
+    assert total == pytest.approx(sol.objective, abs=1e-6)
+
+
+def test_bundle_start_respects_earliest_pickup():
+    """A bundle starts at its first request's t_e and every bundle is feasible on its own."""
+    trips, _ = random_instance(4, n_requests=8)
+    by_id = {t.id: t for t in trips}
+    for b in batch_bundles(trips, 0, by_id, ORACLE, PARAMS, max_grade=3, max_bundles=None):
+        first = by_id[b.stops[0].request_id]
+        assert b.stops[0].kind is StopKind.PICKUP and b.start == first.earliest_pickup
+        assert {s.request_id for s in b.stops} == b.requests
+        v = VehicleState("x", b.origin, b.start)
+        ev = evaluate(v, b.stops, by_id, ORACLE, PARAMS)
+        assert ev.feasible and ev.objective == pytest.approx(b.objective) and ev.end_time == b.end
+
+
+def test_greedy_chains_is_a_solution():
+    """The greedy warm start forms vehicle-disjoint paths serving requests at most once."""
+    trips, vehicles = random_instance(5, n_requests=12, n_vehicles=2)
+    by_id = {t.id: t for t in trips}
+    bundles = batch_bundles(trips, 0, by_id, ORACLE, PARAMS, max_grade=3, max_bundles=None)
+    states = [EndState(v.id, v.position, v.time) for v in vehicles]
+    edges = connection_edges(states, bundles, ORACLE, PARAMS, max_in_edges=5)
+    chosen = greedy_chains(states, bundles, edges)
+    assert chosen and _is_solution(bundles, edges, chosen)
+    broken = chosen | {next(i for i, e in enumerate(edges) if not e.from_vehicle and i not in chosen)}
+    assert not _is_solution(bundles, edges, broken)
+
+
+def test_fbo_rejects_vehicles_with_passengers():
+    """FBO plans from empty vehicles; other states are refused with a message."""
+    from prebook_sumo.model import Onboard
+
+    trip = prebooking("r", 600.0, (1000, 0), (2000, 0))
+    busy = VehicleState("v0", pos(0, 0), 0.0, onboard=(Onboard("r", 0.0),))
+    with pytest.raises(ValueError, match="empty vehicles"):
+        FboPlanner()([trip], [busy], ORACLE, PARAMS)
+
+
+# -- study tool ------------------------------------------------------------------------
+
+
+def test_study_tool_writes_table_and_plot(tmp_path):
+    """The study runs all planner variants on the same request sets and writes CSV + PNG."""
+    import pandas as pd
+
+    from prebook_sumo.offline.study import run_study
+
+    table = run_study(
+        out_dir=tmp_path,
+        seeds=(0, 1),
+        n_requests=12,
+        n_vehicles=2,
+        fbo_grid=((3, 1), (4, 0)),
+        insertion_grid=(1, 2),
+        time_limit=2.0,
+        horizon=1800.0,
+    )
+    csv = pd.read_csv(tmp_path / "offline_study.csv")
+    assert (tmp_path / "offline_study.png").stat().st_size > 1000
+    assert set(csv["planner"]) == {"FBO(3,1)", "FBO(4,0)", "I(1)", "I(2)"}
+    ref = csv[csv["planner"] == "FBO(3,1)"]
+    assert ref["relative_objective"].tolist() == pytest.approx([1.0, 1.0])
+    assert len(table) == len(csv) == 8
