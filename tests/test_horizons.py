@@ -49,3 +49,35 @@ def test_everything_visible_without_prebookings_beyond_t_rev():
         VehicleState("v", pos(0, 0), 0.0), plan, trips, ORACLE, PARAMS, t=0.0, t_short=720, t_rev=720
     )
     assert split.visible == plan and split.tail == () and split.end is None and not split.pinned
+
+
+def test_horizon_grid_respects_t_rev_ge_t_short():
+    from prebook_sumo.horizon_study import grid
+
+    pairs = grid([360, 720, 1080])
+    assert len(pairs) == 6 and all(r >= s for s, r in pairs)
+
+
+@pytest.mark.sumo
+def test_horizon_study_small(tmp_path):
+    """The horizon study runs real co-simulations and writes its table and heat maps."""
+    from prebook_sumo.horizon_study import run_horizon_study
+
+    from conftest import DEMO_CONFIG
+
+    table = run_horizon_study(
+        DEMO_CONFIG,
+        [
+            "simulation.end=600",
+            "demand.prebooking_share=0.3",
+            "operator.online=insertion",
+            "operator.prebooking=insertion",
+            "fleet.size=6",
+        ],
+        tmp_path,
+        values=(300.0, 600.0),
+    )
+    assert len(table) == 3 and (tmp_path / "horizon_table.csv").is_file()
+    assert (tmp_path / "horizon_objective_eur.png").is_file()
+    assert (tmp_path / "horizon_operator_seconds.png").is_file()
+    assert table["served"].gt(0).all()
