@@ -40,7 +40,7 @@ def main() -> None:
             rows.append(k)
         h = args.hours
 
-        def med(key: str, rows: list[dict] = rows) -> float:
+        def med(key: str, rows: list[dict] = rows, h: float = h) -> float:
             return statistics.median(r["wall_seconds"][key] for r in rows) / h
 
         print(

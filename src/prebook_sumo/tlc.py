@@ -37,8 +37,12 @@ from prebook_sumo.model import Position, Request, RequestKind
 
 VEHICLE_CLASS = "passenger"
 PICKUP_COLUMNS = (
-    "tpep_pickup_datetime", "lpep_pickup_datetime", "pickup_datetime", "pickup",
-    "trip_pickup_datetime", "request_datetime",
+    "tpep_pickup_datetime",
+    "lpep_pickup_datetime",
+    "pickup_datetime",
+    "pickup",
+    "trip_pickup_datetime",
+    "request_datetime",
 )
 ZONE_COLUMNS = ("pulocationid", "dolocationid")
 COORD_COLUMNS = (
