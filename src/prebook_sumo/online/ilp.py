@@ -27,7 +27,7 @@ import logging
 import time
 from collections.abc import Mapping
 from dataclasses import dataclass, field
-from typing import Protocol
+from typing import Any, Protocol
 
 import numpy as np
 
@@ -193,7 +193,7 @@ class HighsBackend:
         import highspy
 
         t0 = time.perf_counter()
-        h = highspy.Highs()
+        h = _quiet_highs(highspy)
         h.setOptionValue("output_flag", False)
         h.setOptionValue("time_limit", float(options.time_limit))
         h.setOptionValue("threads", int(options.num_workers))
@@ -321,3 +321,21 @@ def solve(model: AssignmentModel, backend: Backend, options: SolverOptions) -> A
             sol.status,
         )
     return sol
+
+
+def _quiet_highs(highspy: Any) -> Any:
+    """A ``Highs`` instance without the copyright banner its constructor prints to the
+    process's stdout (C level, so ``contextlib.redirect_stdout`` cannot catch it), which
+    would interleave with the CLI's own output."""
+    import os
+    import sys
+
+    sys.stdout.flush()
+    saved = os.dup(1)
+    try:
+        with open(os.devnull, "w") as null:
+            os.dup2(null.fileno(), 1)
+            return highspy.Highs()
+    finally:
+        os.dup2(saved, 1)
+        os.close(saved)
