@@ -126,6 +126,12 @@ class FboConfig:
     n_batch_c: int = _f(2, "N_batch^c: batches in a rolling window after the fixed one", **_range(0))
     n_batch_max_s: int = _f(20, "N_batch^max,s: requests per batch", **_range(1))
     time_limit: float = _f(30.0, "solver time limit per window [s]", **_range(0, lo_open=True))
+    num_workers: int = _f(2, "CP-SAT threads", **_range(1, 64))
+    max_grade: int = _f(3, "largest request bundle (requests); larger can be better but slower", **_range(1))
+    max_bundles: int = _f(5000, "cap on bundles per batch (a cap can lose optimality)", **_range(1))
+    max_in_edges: int = _f(
+        25, "connection-graph edges kept into each bundle (cheapest; a cap can lose optimality)", **_range(1)
+    )
 
 
 @dataclass(frozen=True)

@@ -66,7 +66,14 @@ def _insertion_online(cfg: Config) -> OnlineAssigner:
 def _fbo(cfg: Config) -> PrebookingPlanner:
     from prebook_sumo.offline.fbo import FboPlanner
 
-    return FboPlanner(cfg.operator.fbo)
+    f = cfg.operator.fbo
+    return FboPlanner(
+        f,
+        num_workers=f.num_workers,
+        max_grade=f.max_grade,
+        max_bundles=f.max_bundles,
+        max_in_edges=f.max_in_edges,
+    )
 
 
 def _insertion_offline(cfg: Config) -> PrebookingPlanner:
