@@ -258,9 +258,13 @@ def test_study_tool_writes_table_and_plot(tmp_path):
     """The study runs all planner variants on the same request sets and writes CSV + PNG."""
     import pandas as pd
 
+    from prebook_sumo.network import SumoNetwork
     from prebook_sumo.offline.study import run_study
 
+    from conftest import DEMO_NET
+
     table = run_study(
+        SumoNetwork(DEMO_NET),
         out_dir=tmp_path,
         seeds=(0, 1),
         n_requests=12,

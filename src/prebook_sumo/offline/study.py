@@ -96,7 +96,7 @@ def planner_variants(
 
 
 def run_study(
-    net: SumoNetwork | None = None,
+    net: SumoNetwork,
     *,
     out_dir: Path,
     seeds: Sequence[int] = (0, 1, 2),
@@ -110,13 +110,10 @@ def run_study(
     progress: bool = False,
 ) -> pd.DataFrame:
     """Run every planner variant on every seed's request set; write the table and plot
-    (see the module docstring) into ``out_dir`` and return the table. ``net`` defaults to
-    the bundled demo net."""
+    (see the module docstring) into ``out_dir`` and return the table."""
     if not fbo_grid:
         raise ValueError("the study needs at least one FBO variant: the first is the reference")
     params = params or ServiceParams()
-    if net is None:
-        net = SumoNetwork(Path(__file__).resolve().parents[3] / "sumo_net" / "demo" / "demo.net.xml")
     rows = []
     for seed in seeds:
         trips, vehicles = make_instance(
