@@ -217,3 +217,24 @@ def test_speed_calibration_holds_with_prebookings(tmp_path: Path):
     k = run(cfg, tmp_path, progress=False).kpis
     assert abs(k["eta_error"]["relative_median"]) < 0.05
     assert audit_run(tmp_path).ok
+
+
+def test_repositioning_moves_idle_vehicles_in_sumo(tmp_path: Path):
+    """Reactive repositioning really sends idle vehicles in SUMO; every request, also the
+    last minute's, gets an answer and the audit passes."""
+    cfg = load_config(
+        DEMO_CONFIG,
+        [
+            "simulation.end=1800",
+            "fleet.size=6",
+            "demand.synthetic.requests_per_hour=90",
+            "service.max_wait=120",
+            "operator.repositioning=true",
+            "operator.repositioning_period=300",
+            "operator.online=insertion",
+        ],
+    )
+    k = run(cfg, tmp_path, progress=False).kpis
+    assert k["fleet"]["repositionings"] > 0
+    assert k["unfinished"] == 0
+    assert audit_run(tmp_path).strict_ok

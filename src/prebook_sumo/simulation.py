@@ -585,7 +585,7 @@ class CoSimulation:
             self._s().set_speed_factor(vid, s)
 
     def _open_customers(self) -> bool:
-        return any(r.status in ("accepted", "onboard") for r in self.records.values())
+        return any(r.status in ("pending", "accepted", "onboard") for r in self.records.values())
 
     def _counts(self) -> dict[str, int]:
         served = sum(r.status == "served" for r in self.records.values())
