@@ -53,10 +53,9 @@ from typing import Any
 from prebook_sumo.config import Config
 from prebook_sumo.errors import ConfigError
 from prebook_sumo.model import RequestId, RequestKind, TripSpec, VehicleId
-from prebook_sumo.network import SumoNetwork, TravelTimeFactors, read_travel_time_factors
 from prebook_sumo.outputs import RequestRecord, RunOutputs, StopRecord
 from prebook_sumo.schedule import make_trip
-from prebook_sumo.simulation import RunResult, initial_positions, load_requests
+from prebook_sumo.simulation import RunResult, build_network, initial_positions, load_requests
 from prebook_sumo.sumo.taxi import DISPATCHERS, Customer, TaxiSession, TaxiSetup
 
 log = logging.getLogger(__name__)
@@ -106,17 +105,7 @@ class BaselineRun:
         self.output_dir = Path(output_dir or cfg.output.dir)
         self.progress = cfg.output.progress if progress is None else progress
         self.params = cfg.service_params
-        factors = (
-            read_travel_time_factors(cfg.network.factors_file)
-            if cfg.network.factors_file is not None
-            else TravelTimeFactors.constant(cfg.network.travel_time_factor)
-        )
-        self.network = SumoNetwork(
-            cfg.network.net_file,
-            factors,
-            minor_link_penalty=cfg.network.minor_link_penalty,
-            leg_overhead=cfg.network.leg_overhead,
-        )
+        self.network = build_network(cfg)
         # the same random sequence as CoSimulation: requests first, then start positions
         rng = random.Random(cfg.simulation.seed)
         requests = load_requests(cfg, self.network, rng)

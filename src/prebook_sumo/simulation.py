@@ -131,6 +131,21 @@ def load_requests(cfg: Config, network: SumoNetwork, rng: random.Random) -> list
     return split_prebooked(requests, dem.prebooking_share, rng)
 
 
+def build_network(cfg: Config) -> SumoNetwork:
+    """The oracle of a scenario: its net, travel-time factors and calibration terms."""
+    factors = (
+        read_travel_time_factors(cfg.network.factors_file)
+        if cfg.network.factors_file is not None
+        else TravelTimeFactors.constant(cfg.network.travel_time_factor)
+    )
+    return SumoNetwork(
+        cfg.network.net_file,
+        factors,
+        minor_link_penalty=cfg.network.minor_link_penalty,
+        leg_overhead=cfg.network.leg_overhead,
+    )
+
+
 def initial_positions(network: SumoNetwork, n: int, rng: random.Random) -> list[Position]:
     out = []
     for _ in range(n):
@@ -160,17 +175,7 @@ class CoSimulation:
         self.progress = cfg.output.progress if progress is None else progress
         self.gui = gui
         self.params = cfg.service_params
-        factors = (
-            read_travel_time_factors(cfg.network.factors_file)
-            if cfg.network.factors_file is not None
-            else TravelTimeFactors.constant(cfg.network.travel_time_factor)
-        )
-        self.network = SumoNetwork(
-            cfg.network.net_file,
-            factors,
-            minor_link_penalty=cfg.network.minor_link_penalty,
-            leg_overhead=cfg.network.leg_overhead,
-        )
+        self.network = build_network(cfg)
         self.calibration = calibrate(self.network) if cfg.network.calibrate_sumo else None
         self.rng = random.Random(cfg.simulation.seed)
         requests = load_requests(cfg, self.network, self.rng)

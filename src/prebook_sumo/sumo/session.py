@@ -20,7 +20,7 @@ import shutil
 from dataclasses import dataclass
 from pathlib import Path
 from types import ModuleType
-from typing import Any
+from typing import Any, Self
 
 from prebook_sumo.errors import SimulationError
 
@@ -51,7 +51,73 @@ class StopPlacement:
     offset: float
 
 
-class SumoSession:
+class SumoProcess:
+    """The lifecycle every SUMO run here shares: ``start`` → ``step`` → ``close``.
+
+    Subclasses build the command line in :meth:`_command`; ``close`` is safe to call
+    twice and the object is a context manager.
+    """
+
+    output_dir: Path
+    gui: bool = False
+
+    def __init__(self) -> None:
+        self._api: Any = None
+        self._closed = False
+
+    def _command(self) -> list[str]:
+        raise NotImplementedError
+
+    def start(self) -> Self:
+        if self._api is not None:
+            raise SimulationError("SUMO session already started")
+        self.output_dir.mkdir(parents=True, exist_ok=True)
+        cmd = self._command()
+        api: ModuleType
+        if self.gui:
+            import traci as api
+        else:
+            import libsumo as api
+        try:
+            api.start(cmd)
+        except Exception as exc:  # libsumo raises its own exception type on bad input
+            log_file = self.output_dir / "sumo.log"
+            raise SimulationError(f"SUMO could not start ({exc}); see {log_file}") from None
+        self._api = api
+        return self
+
+    def close(self) -> None:
+        if self._api is not None and not self._closed:
+            try:
+                self._api.close()
+            finally:
+                self._closed = True
+
+    def __enter__(self) -> Self:
+        return self.start()
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    @property
+    def api(self) -> Any:
+        if self._api is None or self._closed:
+            raise SimulationError("SUMO session is not running (call start() first)")
+        return self._api
+
+    def step(self) -> float:
+        self.api.simulationStep()
+        return float(self.api.simulation.getTime())
+
+    @property
+    def time(self) -> float:
+        return float(self.api.simulation.getTime())
+
+    def stops_started(self) -> tuple[str, ...]:
+        return tuple(self.api.simulation.getStopStartingVehiclesIDList())
+
+
+class SumoSession(SumoProcess):
     """An explicit lifecycle around one SUMO simulation: ``start`` → ``step`` → ``close``.
 
     ``close`` is safe to call twice; the session is also a context manager.
@@ -78,14 +144,10 @@ class SumoSession:
         self.edgedata_period = edgedata_period
         self.extra_additional = extra_additional
         self.gui = gui
-        self._api: Any = None
-        self._closed = False
+        super().__init__()
 
     # -- lifecycle ---------------------------------------------------------------------
-    def start(self) -> SumoSession:
-        if self._api is not None:
-            raise SimulationError("SUMO session already started")
-        self.output_dir.mkdir(parents=True, exist_ok=True)
+    def _command(self) -> list[str]:
         additional = self._write_additional()
         binary = "sumo-gui" if self.gui else "sumo"
         if self.gui and not os.environ.get("DISPLAY"):
@@ -118,50 +180,7 @@ class SumoSession:
             "--ignore-route-errors",
             "false",
         ]
-        api: ModuleType
-        if self.gui:
-            import traci as api
-        else:
-            import libsumo as api
-        try:
-            api.start(cmd)
-        except Exception as exc:  # libsumo raises its own exception type on bad input
-            raise SimulationError(
-                f"SUMO could not start ({exc}); see {self.output_dir / 'sumo.log'}"
-            ) from None
-        self._api = api
-        return self
-
-    def close(self) -> None:
-        if self._api is not None and not self._closed:
-            try:
-                self._api.close()
-            finally:
-                self._closed = True
-
-    def __enter__(self) -> SumoSession:
-        return self.start()
-
-    def __exit__(self, *exc: object) -> None:
-        self.close()
-
-    @property
-    def api(self) -> Any:
-        if self._api is None or self._closed:
-            raise SimulationError("SUMO session is not running (call start() first)")
-        return self._api
-
-    # -- time --------------------------------------------------------------------------
-    def step(self) -> float:
-        self.api.simulationStep()
-        return float(self.api.simulation.getTime())
-
-    @property
-    def time(self) -> float:
-        return float(self.api.simulation.getTime())
-
-    def stops_started(self) -> tuple[str, ...]:
-        return tuple(self.api.simulation.getStopStartingVehiclesIDList())
+        return cmd
 
     def teleports(self) -> int:
         return int(self.api.simulation.getStartingTeleportNumber())

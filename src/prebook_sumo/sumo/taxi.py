@@ -25,11 +25,10 @@ import shutil
 from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
-from types import ModuleType
-from typing import Any
 from xml.sax.saxutils import quoteattr
 
 from prebook_sumo.errors import SimulationError
+from prebook_sumo.sumo.session import SumoProcess
 
 log = logging.getLogger(__name__)
 
@@ -67,7 +66,7 @@ class TaxiSetup:
     dispatch_params: str = ""  # KEY:VALUE[,KEY:VALUE], passed to --device.taxi.dispatch-algorithm.params
 
 
-class TaxiSession:
+class TaxiSession(SumoProcess):
     """One SUMO simulation with taxi-device fleet vehicles and taxi customers."""
 
     def __init__(
@@ -95,14 +94,10 @@ class TaxiSession:
         self.step_length = step_length
         self.seed = seed
         self.edgedata_period = edgedata_period
-        self._api: Any = None
-        self._closed = False
+        super().__init__()
 
     # -- lifecycle ---------------------------------------------------------------------
-    def start(self) -> TaxiSession:
-        if self._api is not None:
-            raise SimulationError("SUMO taxi session already started")
-        self.output_dir.mkdir(parents=True, exist_ok=True)
+    def _command(self) -> list[str]:
         additional = self._write_additional()
         routes = self._write_customers()
         s = self.setup
@@ -143,47 +138,7 @@ class TaxiSession:
         ]
         if s.dispatch_params:
             cmd += ["--device.taxi.dispatch-algorithm.params", s.dispatch_params]
-        import libsumo as api
-
-        try:
-            api.start(cmd)
-        except Exception as exc:  # libsumo raises its own exception type on bad input
-            raise SimulationError(
-                f"SUMO could not start ({exc}); see {self.output_dir / 'sumo.log'}"
-            ) from None
-        self._api = api
-        return self
-
-    def close(self) -> None:
-        if self._api is not None and not self._closed:
-            try:
-                self._api.close()
-            finally:
-                self._closed = True
-
-    def __enter__(self) -> TaxiSession:
-        return self.start()
-
-    def __exit__(self, *exc: object) -> None:
-        self.close()
-
-    @property
-    def api(self) -> ModuleType:
-        if self._api is None or self._closed:
-            raise SimulationError("SUMO taxi session is not running (call start() first)")
-        return self._api
-
-    # -- time --------------------------------------------------------------------------
-    def step(self) -> float:
-        self.api.simulationStep()
-        return float(self.api.simulation.getTime())
-
-    @property
-    def time(self) -> float:
-        return float(self.api.simulation.getTime())
-
-    def stops_started(self) -> tuple[str, ...]:
-        return tuple(self.api.simulation.getStopStartingVehiclesIDList())
+        return cmd
 
     def stops_ended(self) -> tuple[str, ...]:
         return tuple(self.api.simulation.getStopEndingVehiclesIDList())
