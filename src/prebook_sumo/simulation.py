@@ -24,6 +24,7 @@ from __future__ import annotations
 import logging
 import math
 import random
+import sys
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field
@@ -318,9 +319,22 @@ class CoSimulation:
         if not pre:
             return
         states = [self._state(v, t) for v in self.vehicles.values()]
+        if self.progress:  # this can take minutes on a big day: say what is going on
+            print(
+                f"pre-booking: planning {len(pre)} requests with {self.cfg.operator.prebooking} ...",
+                file=sys.stderr,
+                flush=True,
+            )
         o0 = time.perf_counter()
         result = self.operator.prebook(pre, states)
         self.operator_seconds += time.perf_counter() - o0
+        if self.progress:
+            print(
+                f"pre-booking: {len(result.accepted)} accepted, {len(result.rejected)} rejected "
+                f"in {time.perf_counter() - o0:.1f} s",
+                file=sys.stderr,
+                flush=True,
+            )
         for rid in result.accepted:
             self.records[rid].accept(t)
         for rid in result.rejected:
