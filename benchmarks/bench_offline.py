@@ -1,8 +1,10 @@
 """Benchmark of the offline pre-booking planners on a Manhattan-size request set.
 
 The seed study plans ~5,000 pre-bookings over a day for 200 vehicles. No Manhattan SUMO
-net ships with the project, so this runs on the bundled demo net (2 km x 2.4 km grid),
-with the same request density per vehicle and hour. ``--fraction`` keeps the fleet and
+net ships with the project: by default this runs on the bundled demo net (2 km x 2.4 km
+grid) with the same request density per vehicle and hour; pass ``--net
+sumo_net/manhattan/manhattan.net.xml`` after ``prebook-sumo build-net`` (README) for the
+real island. ``--fraction`` keeps the fleet and
 the request rate but shortens the day (e.g. 0.1: 2.4 h, ~500 requests): both planners'
 work grows linearly with the number of requests at a fixed rate (Insertion: one request
 at a time; FBO: one window per batch of equal size), so the full-day time is
