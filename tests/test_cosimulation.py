@@ -238,3 +238,30 @@ def test_repositioning_moves_idle_vehicles_in_sumo(tmp_path: Path):
     assert k["fleet"]["repositionings"] > 0
     assert k["unfinished"] == 0
     assert audit_run(tmp_path).strict_ok
+
+
+def test_vehicle_early_for_a_prebooking_stays_available(tmp_path: Path):
+    """Vehicles that reach a pre-booked pick-up before t_e wait there (interruptibly) and
+    still board at t_e: every accepted pre-booking is served within its window."""
+    cfg = load_config(
+        DEMO_CONFIG,
+        [
+            "simulation.end=1800",
+            "demand.prebooking_share=0.25",
+            "operator.online=insertion",
+            "operator.prebooking=insertion",
+        ],
+    )
+    k = run(cfg, tmp_path, progress=False).kpis
+    assert audit_run(tmp_path).strict_ok
+    pre = k["by_kind"]["prebooked"]
+    assert pre["unfinished"] == 0 and pre["served"] + pre["rejected"] == pre["requests"]
+    stops = pd.read_csv(tmp_path / "vehicle_stops.csv")
+    req = pd.read_csv(tmp_path / "requests.csv").set_index("id")
+    waited = 0
+    for _, s in stops[stops["kind"].str.contains("pickup")].iterrows():
+        for rid in str(s["boarded"]).split(";"):
+            if rid in req.index and req.loc[rid, "kind"] == "prebooked":
+                assert s["arrival"] <= req.loc[rid, "pickup_time"] + 1e-6
+                waited += req.loc[rid, "pickup_time"] - s["arrival"] > 0
+    assert waited > 0  # some vehicles did arrive early and wait for t_e

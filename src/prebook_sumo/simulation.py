@@ -79,6 +79,7 @@ class _Vehicle:
     released_odometer: float = -1.0
     holding: bool = False  # parked with no service (idle or repositioned): plans apply at once
     leave_by: float | None = None  # repositioned: latest departure for its next pre-booking
+    early_arrival: tuple[float, float] | None = None  # (time, odometer) it reached a stop early
     planned_arrival: dict[tuple[RequestId, StopKind], tuple[float, float]] = field(default_factory=dict)
     boarded: list[RequestId] = field(default_factory=list)
     alighted: list[RequestId] = field(default_factory=list)
@@ -362,11 +363,29 @@ class CoSimulation:
     ) -> None:
         veh.at_stop = True
         veh.stop_pos = pos
+        veh.boarded, veh.alighted = [], []
+        if (
+            group
+            and group[0].kind is StopKind.PICKUP
+            and veh.queue[: len(group)] == group
+            and self.trips[group[0].request_id].earliest_pickup - t > self.cfg.operator.delta_t
+        ):
+            # early for a (pre-booked) pick-up: wait parked at it, but stay available to
+            # the operator (holding) until one batch interval before t_e
+            veh.early_arrival = (t, odometer)
+            veh.serving = []
+            veh.holding = True
+            veh.leave_by = None
+            veh.service_end = self.trips[group[0].request_id].earliest_pickup - self.cfg.operator.delta_t
+            veh.service_logged = True
+            return
+        if veh.early_arrival is not None:  # the wait is over: service of the stop it waited at
+            t, odometer = veh.early_arrival
+            veh.early_arrival = None
         veh.serving = group
         veh.arrival = t
         veh.arrival_odometer = odometer
         clock = t
-        veh.boarded, veh.alighted = [], []
         if veh.queue[: len(group)] != group:
             # a stale SUMO stop (the plan changed but could not be pushed yet): serve
             # nobody here, release the vehicle and push the current plan
@@ -414,6 +433,7 @@ class CoSimulation:
         self._s().resume(veh.id)
         veh.released_odometer = self._s().odometer(veh.id)
         veh.at_stop = False
+        veh.early_arrival = None
         self._push(veh, veh.stop_pos, t)
 
     def _log_stop(self, veh: _Vehicle) -> None:
