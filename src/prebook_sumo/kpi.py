@@ -47,6 +47,7 @@ class RunInfo:
     batches: int = 0
     teleports: int = 0
     repositionings: int = 0
+    suboptimal_batches: int = 0
     push_errors: int = 0
     interrupted: bool = False
 
@@ -198,6 +199,8 @@ def compute_kpis(
         "operator": info.operator_seconds,
         "per_simulated_hour": info.wall_seconds / hours if hours > 0 else None,
         "operator_batches": info.batches,
+        # batches whose solver stopped at its time limit: their result can depend on load
+        "suboptimal_batches": info.suboptimal_batches,
     }
     if edgedata is not None:
         traffic = edge_traffic(edgedata)

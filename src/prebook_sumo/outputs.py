@@ -199,6 +199,7 @@ class RunOutputs:
         batches: int,
         teleports: int,
         repositionings: int,
+        suboptimal_batches: int = 0,
         push_errors: int,
         interrupted: bool,
         network: Any,
@@ -222,6 +223,7 @@ class RunOutputs:
             batches=batches,
             teleports=teleports,
             repositionings=repositionings,
+            suboptimal_batches=suboptimal_batches,
             push_errors=push_errors,
             interrupted=interrupted,
         )

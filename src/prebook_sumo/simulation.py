@@ -196,6 +196,7 @@ class CoSimulation:
         self.push_errors = 0
         self.teleports = 0
         self.repositionings = 0
+        self.suboptimal_batches = 0
         self._repositioned_for: set[RequestId] = set()
 
     # -- main loop -----------------------------------------------------------------------
@@ -284,6 +285,7 @@ class CoSimulation:
             batches=self.batches,
             teleports=self.teleports,
             repositionings=self.repositionings,
+            suboptimal_batches=self.suboptimal_batches,
             push_errors=self.push_errors,
             interrupted=interrupted,
             network=self.network,
@@ -474,6 +476,8 @@ class CoSimulation:
         decision = self.operator.batch(t, states, plans, new)
         self.operator_seconds += time.perf_counter() - o0
         self.batches += 1
+        if not decision.stats.optimal:  # time limit hit: results may depend on machine load
+            self.suboptimal_batches += 1
         for rid in decision.accepted:
             self.records[rid].accept(t)
         for rid in decision.rejected:
