@@ -67,7 +67,6 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
-    from prebook_sumo.audit import audit_run
     from prebook_sumo.config import load_config
     from prebook_sumo.simulation import run
 
@@ -78,16 +77,22 @@ def _cmd_run(args: argparse.Namespace) -> int:
     except KeyboardInterrupt:
         print(f"interrupted: partial outputs in {out}", file=sys.stderr)
         return 130
-    k = result.kpis
+    return report_run(result.output_dir, result.kpis, label="", audit=not args.no_audit, strict=args.strict)
+
+
+def report_run(output_dir: Path, k: dict, *, label: str, audit: bool, strict: bool) -> int:
+    """Print a finished run's headline and (unless skipped) its audit; the exit code."""
+    from prebook_sumo.audit import audit_run
+
     print(
-        f"served {k['served']} / rejected {k['rejected']} / unfinished {k['unfinished']} of {k['requests']} "
-        f"requests; fleet {k['fleet_km']['total']:.1f} km; outputs in {result.output_dir}"
+        f"{label}served {k['served']} / rejected {k['rejected']} / unfinished {k['unfinished']} of "
+        f"{k['requests']} requests; fleet {k['fleet_km']['total']:.1f} km; outputs in {output_dir}"
     )
-    if not args.no_audit:
-        report = audit_run(result.output_dir)
-        print(report.summary(strict=args.strict))
-        return 0 if (report.strict_ok if args.strict else report.ok) else 1
-    return 0
+    if not audit:
+        return 0
+    report = audit_run(output_dir)
+    print(report.summary(strict=strict))
+    return 0 if (report.strict_ok if strict else report.ok) else 1
 
 
 def _cmd_audit(args: argparse.Namespace) -> int:

@@ -79,7 +79,6 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def cmd_baseline(args: argparse.Namespace) -> int:
-    from prebook_sumo.audit import audit_run
     from prebook_sumo.baseline import run_baseline
     from prebook_sumo.config import load_config
 
@@ -97,18 +96,15 @@ def cmd_baseline(args: argparse.Namespace) -> int:
     except KeyboardInterrupt:
         print(f"interrupted: partial outputs in {out}", file=sys.stderr)
         return 130
-    k = result.kpis
-    print(
-        f"SUMO {args.dispatcher}: served {k['served']} / rejected {k['rejected']} / unfinished "
-        f"{k['unfinished']} of {k['requests']} requests; fleet {k['fleet_km']['total']:.1f} km; "
-        f"outputs in {result.output_dir}"
+    from prebook_sumo.cli import report_run
+
+    return report_run(
+        result.output_dir,
+        result.kpis,
+        label=f"SUMO {args.dispatcher}: ",
+        audit=not args.no_audit,
+        strict=bool(getattr(args, "strict", False)),
     )
-    if args.no_audit:
-        return 0
-    report = audit_run(result.output_dir)
-    strict = bool(getattr(args, "strict", False))
-    print(report.summary(strict=strict))
-    return 0 if (report.strict_ok if strict else report.ok) else 1
 
 
 def cmd_compare(args: argparse.Namespace) -> int:

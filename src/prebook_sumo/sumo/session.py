@@ -51,6 +51,19 @@ class StopPlacement:
     offset: float
 
 
+def run_output_options(output_dir: Path) -> list[str]:
+    """SUMO options every run here shares: tripinfo (with vehicles still driving at the
+    end), the log file, quiet steps, collisions warned, not fatal."""
+    return [
+        "--tripinfo-output", str(output_dir / "tripinfo.xml"),
+        "--tripinfo-output.write-unfinished", "true",
+        "--device.fcd.probability", "0",
+        "--no-step-log", "true",
+        "--log", str(output_dir / "sumo.log"),
+        "--collision.action", "warn",
+    ]  # fmt: skip
+
+
 class SumoProcess:
     """The lifecycle every SUMO run here shares: ``start`` → ``step`` → ``close``.
 
@@ -165,18 +178,7 @@ class SumoSession(SumoProcess):
             f"{self.step_length:g}",
             "--seed",
             str(self.seed),
-            "--tripinfo-output",
-            str(self.output_dir / "tripinfo.xml"),
-            "--tripinfo-output.write-unfinished",
-            "true",
-            "--device.fcd.probability",
-            "0",
-            "--no-step-log",
-            "true",
-            "--log",
-            str(self.output_dir / "sumo.log"),
-            "--collision.action",
-            "warn",
+            *run_output_options(self.output_dir),
             "--ignore-route-errors",
             "false",
         ]

@@ -28,7 +28,7 @@ from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
 from prebook_sumo.errors import SimulationError
-from prebook_sumo.sumo.session import SumoProcess
+from prebook_sumo.sumo.session import SumoProcess, run_output_options
 
 log = logging.getLogger(__name__)
 
@@ -121,18 +121,7 @@ class TaxiSession(SumoProcess):
             f"{s.dispatch_period:g}",
             "--device.taxi.idle-algorithm",
             "stop",
-            "--tripinfo-output",
-            str(self.output_dir / "tripinfo.xml"),
-            "--tripinfo-output.write-unfinished",
-            "true",
-            "--device.fcd.probability",
-            "0",
-            "--no-step-log",
-            "true",
-            "--log",
-            str(self.output_dir / "sumo.log"),
-            "--collision.action",
-            "warn",
+            *run_output_options(self.output_dir),
             "--time-to-teleport.ride",
             "-1",
         ]
