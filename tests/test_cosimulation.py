@@ -265,3 +265,41 @@ def test_vehicle_early_for_a_prebooking_stays_available(tmp_path: Path):
                 assert s["arrival"] <= req.loc[rid, "pickup_time"] + 1e-6
                 waited += req.loc[rid, "pickup_time"] - s["arrival"] > 0
     assert waited > 0  # some vehicles did arrive early and wait for t_e
+
+
+def test_sigterm_leaves_partial_outputs(tmp_path: Path):
+    """A run stopped by SIGTERM (kill, timeout) writes its outputs like Ctrl-C."""
+    import signal
+    import time
+
+    proc = subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "prebook_sumo",
+            "run",
+            "--quiet",
+            "--output",
+            str(tmp_path),
+            "--set",
+            "simulation.end=36000",
+            "--set",
+            "operator.online=insertion",
+        ],
+        cwd=ROOT,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    deadline = time.time() + 120
+    while (
+        not (tmp_path / "vehicle_stops.csv").is_file()
+        or (tmp_path / "vehicle_stops.csv").stat().st_size < 400
+    ):
+        assert time.time() < deadline and proc.poll() is None
+        time.sleep(0.5)
+    proc.send_signal(signal.SIGTERM)
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 130, err
+    assert '"interrupted": true' in (tmp_path / "kpis.json").read_text()
+    assert audit_run(tmp_path).ok
