@@ -251,3 +251,23 @@ def test_cli_demand_writes_a_valid_request_file(tmp_path: Path, net_file: Path, 
         == 2
     )
     assert "needs --date" in capsys.readouterr().err
+
+
+def test_complement_is_the_rest_of_the_sub_sample(sample: pd.DataFrame, positions: NetworkPositions) -> None:
+    """Background traffic to a ride-pooling sample: the same seed and fraction with
+    ``complement`` gives exactly the trips the sample did not draw (by pick-up second and
+    zone pair), and together they are the whole filtered day."""
+
+    def run(**kw) -> list:
+        return trips_to_requests(sample, positions, date=DAY, rng=random.Random(3), **kw)[0]
+
+    full, part, rest = run(), run(fraction=0.3), run(fraction=0.3, complement=True)
+    assert len(part) + len(rest) == len(full) and len(rest) > len(part) > 0
+    zone = positions.zones.locate
+
+    def key(r) -> tuple:
+        lon, lat = positions.lonlat(r.origin)
+        lon2, lat2 = positions.lonlat(r.destination)
+        return r.earliest_pickup, int(zone([lon], [lat])[0]), int(zone([lon2], [lat2])[0])
+
+    assert sorted(map(key, part + rest)) == sorted(map(key, full))

@@ -174,7 +174,7 @@ def audit_run(run_dir: Path) -> AuditReport:
                 v.append(
                     f"vehicle {vid}: stop log odometer {d:.1f} m beyond its final odometer {odo[vid]:.1f} m"
                 )
-        trip_km = _tripinfo_km(run_dir / "tripinfo.xml")
+        trip_km = _tripinfo_km(run_dir / "tripinfo.xml", set(odo) | set(stops["vehicle"].astype(str)))
         if trip_km is not None:
             ours = sum(odo.values()) / 1000
             if abs(ours - trip_km) > ODOMETER_REL_TOL * max(trip_km, 1e-9):
@@ -190,14 +190,17 @@ def _interrupted(run_dir: Path) -> bool:
     return k.is_file() and bool(json.loads(k.read_text()).get("interrupted"))
 
 
-def _tripinfo_km(path: Path) -> float | None:
+def _tripinfo_km(path: Path, fleet: set[str]) -> float | None:
+    """The fleet's km by SUMO's tripinfo (background cars in the same file are not ours)."""
     if not path.is_file():
         return None
     total = 0.0
     seen: dict[str, float] = defaultdict(float)
     for _, el in ET.iterparse(path):
         if el.tag == "tripinfo":
-            seen[el.get("id", "")] = float(el.get("routeLength", 0) or 0)
+            vid = el.get("id", "")
+            if vid in fleet:
+                seen[vid] = float(el.get("routeLength", 0) or 0)
             el.clear()
     total = sum(seen.values())
     return total / 1000

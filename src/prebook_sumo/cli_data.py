@@ -101,6 +101,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     d.add_argument(
         "--fraction", type=float, default=1.0, help="with --trips: share of trips kept (default 1)"
     )
+    d.add_argument(
+        "--complement",
+        action="store_true",
+        help="with --trips and --fraction: write the trips the seeded sub-sample does NOT draw "
+        "(background traffic to the ride-pooling sample of the same --seed/--fraction)",
+    )
     d.add_argument("--n", type=int, help="with --empirical: number of trips of the day")
     d.add_argument(
         "--zones", type=Path, default=DEFAULT_ZONES, help=f"taxi-zone shapefile or folder ({DEFAULT_ZONES})"
@@ -163,6 +169,8 @@ def run_demand(args: argparse.Namespace) -> int:
             day = dt.date.fromisoformat(args.date)
         except ValueError:
             raise DemandError(f"--date {args.date!r} is not a date; use YYYY-MM-DD") from None
+        if args.complement and args.fraction >= 1:
+            raise DemandError("--complement needs --fraction below 1 (it writes the trips not drawn)")
         trips, report = read_trips(args.trips)
         requests, report = trips_to_requests(
             trips,
@@ -173,8 +181,11 @@ def run_demand(args: argparse.Namespace) -> int:
             rng=rng,
             max_snap=args.max_snap,
             report=report,
+            complement=args.complement,
         )
     else:
+        if args.complement:
+            raise DemandError("--complement needs --trips and --fraction (it is the rest of a sub-sample)")
         if not args.n:
             raise DemandError("demand --empirical needs --n N (the number of trips of the day)")
         trips, report = read_trips(args.empirical)

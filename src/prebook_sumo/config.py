@@ -65,7 +65,24 @@ class NetworkConfig:
     calibrate_sumo: bool = _f(
         True,
         "set the fleet's SUMO speed factor, per hour, to the value measured by probe drives at "
-        "which SUMO's times match the planned ones (cached next to the net)",
+        "which SUMO's times match the planned ones (cached next to the net); travel_times=factors only",
+    )
+    travel_times: Literal["factors", "live"] = _f(
+        "factors",
+        "where the operator's online travel times come from: factors = free flow x the hourly factor "
+        "(SUMO's speed calibrated to match); live = SUMO's measured edge times, smoothed (for runs "
+        "with background traffic, whose congestion the factors do not know)",
+    )
+    live_interval: float = _f(
+        300.0,
+        "travel_times=live: seconds between updates of the operator's edge times",
+        **_range(1),
+    )
+    live_smoothing: float = _f(
+        0.3,
+        "travel_times=live: weight of the newest sample (taken every operator.delta_t) in the "
+        "exponential smoothing of each edge's time",
+        **_range(0, 1, lo_open=True),
     )
 
 
@@ -87,6 +104,21 @@ class DemandConfig:
     file: Path | None = _f(None, "request CSV (see README, 'Request file'); needed when source=file")
     prebooking_share: float = _f(0.0, "share of requests that are pre-booked", **_range(0, 1))
     synthetic: SyntheticDemandConfig = field(default_factory=SyntheticDemandConfig)
+
+
+@dataclass(frozen=True)
+class BackgroundConfig:
+    file: Path | None = _f(
+        None,
+        "private-car trips that share the streets with the fleet, routed by SUMO: a request CSV "
+        "(one car per row from origin to destination, departing at earliest_pickup; `prebook-sumo "
+        "demand` writes one) or a SUMO route/trip XML; none = no background traffic",
+    )
+    scale: float = _f(
+        1.0,
+        "demand factor on the background trips (SUMO --scale: seeded dropping or duplicating)",
+        **_range(0),
+    )
 
 
 @dataclass(frozen=True)
@@ -169,6 +201,7 @@ class Config:
     network: NetworkConfig = field(default_factory=NetworkConfig)
     fleet: FleetConfig = field(default_factory=FleetConfig)
     demand: DemandConfig = field(default_factory=DemandConfig)
+    background: BackgroundConfig = field(default_factory=BackgroundConfig)
     service: ServiceConfig = field(default_factory=ServiceConfig)
     operator: OperatorConfig = field(default_factory=OperatorConfig)
     output: OutputConfig = field(default_factory=OutputConfig)
@@ -349,6 +382,15 @@ def _check_cross_fields(cfg: Config, source: str) -> None:
         raise ConfigError(f"{source}: network.net_file = {net.net_file} does not exist")
     if net.factors_file is not None and not net.factors_file.is_file():
         raise ConfigError(f"{source}: network.factors_file = {net.factors_file} does not exist")
+    bg = cfg.background.file
+    if bg is not None:
+        if not bg.is_file():
+            raise ConfigError(f"{source}: background.file = {bg} does not exist")
+        if bg.suffix.lower() not in (".csv", ".xml"):
+            raise ConfigError(
+                f"{source}: background.file = {bg} must be a request CSV (.csv) or a SUMO route/trip "
+                "file (.xml)"
+            )
     if dem.source == "file":
         if dem.file is None:
             raise ConfigError(f"{source}: demand.source = file needs demand.file (a request CSV)")

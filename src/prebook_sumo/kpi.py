@@ -104,6 +104,33 @@ def edge_traffic(edgedata: Path, top: int = 10) -> dict[str, Any]:
     return {"all_vehicles_km": vkm, "busiest_edges": [{"edge": e, "entered": n} for e, n in busiest]}
 
 
+def background_trips(tripinfo: Path, fleet: set[str]) -> dict[str, Any]:
+    """What the cars that are not ours did, from SUMO's tripinfo (unfinished ones are
+    written with ``arrival`` -1 at the end of the run)."""
+    n = done = 0
+    km = duration = time_loss = depart_delay = 0.0
+    for _, el in ET.iterparse(tripinfo):
+        if el.tag == "tripinfo" and el.get("id", "") not in fleet:
+            n += 1
+            km += float(el.get("routeLength", 0) or 0) / 1000
+            depart_delay += float(el.get("departDelay", 0) or 0)
+            if float(el.get("arrival", -1) or -1) >= 0:
+                done += 1
+                duration += float(el.get("duration", 0) or 0)
+                time_loss += float(el.get("timeLoss", 0) or 0)
+            el.clear()
+        elif el.tag == "tripinfo":
+            el.clear()
+    return {
+        "inserted": n,
+        "arrived": done,
+        "km": km,
+        "mean_duration_s": duration / done if done else None,
+        "mean_time_loss_s": time_loss / done if done else None,
+        "mean_depart_delay_s": depart_delay / n if n else None,
+    }
+
+
 def compute_kpis(
     requests: pd.DataFrame,
     stops: pd.DataFrame,
@@ -207,6 +234,8 @@ def compute_kpis(
         traffic["fleet_share_of_vkt"] = (
             km["total"] / traffic["all_vehicles_km"] if traffic["all_vehicles_km"] > 0 else None
         )
+        # everything that is not the fleet: background traffic (0 without it)
+        traffic["background_km"] = max(0.0, traffic["all_vehicles_km"] - km["total"])
         out["traffic"] = traffic
     out["interrupted"] = info.interrupted
     return _clean(out)

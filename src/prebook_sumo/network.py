@@ -11,7 +11,9 @@ A network position is an edge and an offset on it. The time from ``(e1, x1)`` to
 ``(e2, x2)`` is: the rest of ``e1``, the fastest edge sequence from the end of ``e1`` to
 the start of ``e2`` (internal lanes included), and ``x2`` metres into ``e2``; if both lie
 on one edge with ``x2 >= x1`` the vehicle just drives on. Free-flow times are multiplied
-by a travel-time factor of the time of day (a constant or an hourly table).
+by a travel-time factor of the time of day (a constant or an hourly table), or, with
+background traffic, replaced by SUMO's measured edge times (:meth:`SumoNetwork.set_live_edge_times`;
+the one mutable part of the oracle, changed by the co-simulation between batches).
 
 This module reads the net with sumolib only: no libsumo, so planners and their tests can
 use it without a running simulation.
@@ -173,6 +175,13 @@ class SumoNetwork:
             times.append(t)
             dists.append(d)
         n = len(edges)
+        # an arc's time = its fixed junction part + the time of its target edge, which
+        # set_live_edge_times may replace
+        self._arc_src = np.array(rows, dtype=np.int64)
+        self._arc_dst = np.array(cols, dtype=np.int64)
+        self._arc_fixed = np.array(times, dtype=np.float64) - self.free_time[self._arc_dst]
+        self.edge_time = self.free_time.copy()
+        self._eff_speed = self.speed.copy()
         self._g_time = sp.csr_matrix((times, (rows, cols)), shape=(n, n))
         self._g_dist = sp.csr_matrix((dists, (rows, cols)), shape=(n, n))
         self._successors = [
@@ -204,7 +213,36 @@ class SumoNetwork:
         return self.free_flow_time(a, b) * self.factors.at(t) + self.leg_overhead
 
     def free_flow_time(self, a: Position, b: Position) -> float:
+        """Driving time on the current edge times, without the hourly factor (free flow
+        until :meth:`set_live_edge_times` is called)."""
         return self._between(a, b)[0]
+
+    def set_live_edge_times(self, times: np.ndarray) -> None:
+        """Plan from now on with these edge traversal times [s] (SUMO's measured ones,
+        smoothed), which already include congestion: the hourly factor becomes 1.
+
+        The junction parts of the arcs (internal lanes, minor-link penalty) stay as they
+        are. Cached rows are dropped and recomputed on demand. Times below free flow (a
+        faster-than-limit driver) are raised to free flow.
+        """
+        times = np.asarray(times, dtype=np.float64)
+        if times.shape != self.free_time.shape or not np.all(np.isfinite(times)):
+            raise NetworkError(
+                f"live edge times: expected {len(self.free_time)} finite values, got shape {times.shape}"
+            )
+        self.edge_time = np.maximum(times, self.free_time)
+        self._eff_speed = self.length / self.edge_time
+        n = len(self.edge_ids)
+        data = self._arc_fixed + self.edge_time[self._arc_dst]
+        self._g_time = sp.csr_matrix((data, (self._arc_src, self._arc_dst)), shape=(n, n))
+        self.factors = TravelTimeFactors.constant(1.0)
+        self._rows.clear()
+        self._loop.clear()
+
+    def time_on_edge(self, edge: EdgeId, metres: float, t: float) -> float:
+        """Expected time to drive ``metres`` on ``edge`` at time ``t`` (current edge
+        time, hourly factor included)."""
+        return metres / self._eff_speed[self._idx(edge)] * self.factors.at(t)
 
     def distance(self, a: Position, b: Position) -> float:
         return self._between(a, b)[1]
@@ -244,17 +282,18 @@ class SumoNetwork:
 
     def _between(self, a: Position, b: Position) -> tuple[float, float]:
         i, j = self._idx(a.edge), self._idx(b.edge)
+        speed = self._eff_speed
         if i == j and b.offset >= a.offset:
             d = b.offset - a.offset
-            return d / self.speed[i], d
-        rest_t = (self.length[i] - a.offset) / self.speed[i]
+            return d / speed[i], d
+        rest_t = (self.length[i] - a.offset) / speed[i]
         rest_d = self.length[i] - a.offset
-        into_t = b.offset / self.speed[j]
+        into_t = b.offset / speed[j]
         if i == j:
             lt, ld, _ = self._loop_of(i)
             # the loop ends at the end of edge i; drive back to b.offset on it
             return (
-                rest_t + lt - self.free_time[j] + into_t,
+                rest_t + lt - self.edge_time[j] + into_t,
                 rest_d + ld - self.length[j] + b.offset,
             )
         row = self._row(i)
@@ -264,7 +303,7 @@ class SumoNetwork:
                 "keep only the largest strongly connected component (prebook-sumo build-net does)"
             )
         return (
-            rest_t + float(row.time[j]) - self.free_time[j] + into_t,
+            rest_t + float(row.time[j]) - self.edge_time[j] + into_t,
             rest_d + float(row.dist[j]) - self.length[j] + b.offset,
         )
 

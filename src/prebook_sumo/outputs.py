@@ -203,8 +203,11 @@ class RunOutputs:
         push_errors: int,
         interrupted: bool,
         network: Any,
+        extra: dict[str, Any] | None = None,
     ) -> dict[str, Any]:
-        from prebook_sumo.kpi import RunInfo, compute_kpis
+        """Write the tables and ``kpis.json``; ``extra`` adds sections (live travel
+        times, background demand) to the KPIs."""
+        from prebook_sumo.kpi import RunInfo, background_trips, compute_kpis
 
         self._stops_fh.close()
         requests = pd.DataFrame([rec.row() for rec in records.values()], columns=list(REQUEST_COLUMNS))
@@ -231,6 +234,12 @@ class RunOutputs:
         kpis = compute_kpis(
             requests, stops, odometers, self.params, info, edgedata=edgedata if edgedata.is_file() else None
         )
+        kpis.update(extra or {})
+        tripinfo = self.dir / "tripinfo.xml"
+        if self.cfg.background.file is not None and tripinfo.is_file():
+            kpis["background_trips"] = background_trips(
+                tripinfo, set(odometers) | set(stops["vehicle"].astype(str))
+            )
         (self.dir / "kpis.json").write_text(
             json.dumps(kpis, indent=2, allow_nan=False, default=_json_default)
         )

@@ -30,10 +30,14 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import numpy as np
+
+from prebook_sumo.background import BackgroundDemand, prepare_background
 from prebook_sumo.calibration import calibrate
 from prebook_sumo.config import Config
 from prebook_sumo.demand import read_requests, split_prebooked, synthetic_requests
 from prebook_sumo.errors import DemandError, SimulationError
+from prebook_sumo.live_times import EdgeTimeSmoother
 from prebook_sumo.model import (
     Onboard,
     Position,
@@ -178,7 +182,13 @@ class CoSimulation:
         self.gui = gui
         self.params = cfg.service_params
         self.network = build_network(cfg)
-        self.calibration = calibrate(self.network) if cfg.network.calibrate_sumo else None
+        self.live = cfg.network.travel_times == "live"
+        # live times come from SUMO itself: nothing to calibrate SUMO against
+        self.calibration = calibrate(self.network) if cfg.network.calibrate_sumo and not self.live else None
+        self.smoother = (
+            EdgeTimeSmoother(self.network.free_time, cfg.network.live_smoothing) if self.live else None
+        )
+        self.live_updates = 0
         self.rng = random.Random(cfg.simulation.seed)
         requests = load_requests(cfg, self.network, self.rng)
         self.trips: dict[RequestId, TripSpec] = {
@@ -187,6 +197,9 @@ class CoSimulation:
         self.records = {rid: RequestRecord.of(trip, self.params) for rid, trip in self.trips.items()}
         self.start_positions = initial_positions(self.network, cfg.fleet.size, self.rng)
         self.vehicles = {f"v{k:03d}": _Vehicle(f"v{k:03d}") for k in range(cfg.fleet.size)}
+        self.fleet_ids = frozenset(self.vehicles)
+        self.background: BackgroundDemand | None = None
+        self.background_pending = 0
         self.operator = Operator(cfg, self.network, self.params)
         self.outputs = RunOutputs(self.output_dir, cfg, self.params)
         self.session: SumoSession | None = None
@@ -204,6 +217,9 @@ class CoSimulation:
         cfg = self.cfg
         sim = cfg.simulation
         wall0 = time.perf_counter()
+        self.background = prepare_background(
+            cfg, dict(zip(self.network.edge_ids, self.network.length.tolist(), strict=True)), self.output_dir
+        )
         self.session = SumoSession(
             cfg.network.net_file,
             self.output_dir,
@@ -211,6 +227,8 @@ class CoSimulation:
             step_length=sim.step_length,
             seed=sim.seed,
             edgedata_period=cfg.output.edgedata_period,
+            route_files=(self.background.route_file,) if self.background else (),
+            scale=self.background.scale if self.background else 1.0,
             gui=self.gui,
         )
         online = sorted(
@@ -228,6 +246,7 @@ class CoSimulation:
 
                 bar = tqdm(total=sim.end + sim.drain - sim.start, unit="sim s", mininterval=1.0)
             next_batch = t
+            next_live = t  # switch to live times at the first batch, after the pre-booking plan
             next_reposition = t + cfg.operator.repositioning_period
             cursor = 0
             last_factor_hour = -1
@@ -242,11 +261,13 @@ class CoSimulation:
                 s0 = time.perf_counter()
                 t = self.session.step()
                 self.sumo_seconds += time.perf_counter() - s0
-                self.teleports += self.session.teleports()
+                self.teleports += self.session.teleports(self.fleet_ids)
                 self._handle_arrivals(t)
                 self._handle_service_ends(t)
                 self._retry_pushes(t)
                 if t >= next_batch:
+                    if self.smoother is not None:
+                        next_live = self._sample_live_times(t, next_live)
                     new = []
                     while cursor < len(online) and online[cursor].request.request_time <= t:
                         new.append(online[cursor].id)
@@ -274,6 +295,8 @@ class CoSimulation:
                     veh.service_logged = True
             end_odometers = self._final_odometers()
             if self.session is not None:
+                if self.background is not None:
+                    self.background_pending = self.session.pending_vehicles()
                 self.session.close()
         wall = time.perf_counter() - wall0
         kpis = self.outputs.write(
@@ -289,6 +312,7 @@ class CoSimulation:
             push_errors=self.push_errors,
             interrupted=interrupted,
             network=self.network,
+            extra=self._extra_kpis(),
         )
         if interrupted:
             raise KeyboardInterrupt
@@ -611,9 +635,8 @@ class CoSimulation:
                 raise SimulationError(f"vehicle {veh.id} is on {st.road} with no next edge")
             return VehicleState(veh.id, Position(st.next_edge, 0.0), t + 1.0, onboard)
         length = self.network.edge_length(st.road)
-        speed = self.network.edge_speed(st.road)
         ahead = min(st.lane_position + st.speed**2 / (2 * 4.5) + BRAKE_MARGIN, length)
-        eta = t + (ahead - st.lane_position) / (speed / self.network.factors.at(t))
+        eta = t + self.network.time_on_edge(st.road, ahead - st.lane_position, t)
         return VehicleState(veh.id, Position(st.road, round(ahead, 2)), eta, onboard)
 
     # -- helpers -----------------------------------------------------------------------
@@ -626,6 +649,40 @@ class CoSimulation:
         # parking stop is missing from SUMO's vehicle list but must get the factor too
         for vid in self.vehicles:
             self._s().set_speed_factor(vid, s)
+
+    def _sample_live_times(self, t: float, next_update: float) -> float:
+        """Sample SUMO's edge times into the smoother; hand the smoothed times to the
+        operator when an update is due. Returns the time of the next update."""
+        assert self.smoother is not None
+        s0 = time.perf_counter()
+        sample = self._s().edge_travel_times(self.network.edge_ids)
+        self.sumo_seconds += time.perf_counter() - s0
+        self.smoother.add(np.asarray(sample))
+        if t < next_update:
+            return next_update
+        self.network.set_live_edge_times(self.smoother.value)
+        self.live_updates += 1
+        return next_update + self.cfg.network.live_interval
+
+    def _extra_kpis(self) -> dict[str, object]:
+        out: dict[str, object] = {}
+        if self.smoother is not None:
+            out["live_travel_times"] = {
+                "updates": self.live_updates,
+                "samples": self.smoother.samples,
+                "interval_s": self.cfg.network.live_interval,
+                "smoothing": self.cfg.network.live_smoothing,
+                "final_slowdown_over_free_flow": self.smoother.slowdown(),
+            }
+        if self.background is not None:
+            out["background_demand"] = {
+                "source": str(self.background.source),
+                "trips_in_window": self.background.trips,
+                "trips_outside_window": self.background.outside_window,
+                "scale": self.background.scale,
+                "not_inserted_at_end": self.background_pending,
+            }
+        return out
 
     def _open_customers(self) -> bool:
         return any(r.status in ("pending", "accepted", "onboard") for r in self.records.values())

@@ -351,9 +351,13 @@ def trips_to_requests(
     rng: random.Random,
     max_snap: float = 100.0,
     report: FilterReport | None = None,
+    complement: bool = False,
 ) -> tuple[list[Request], FilterReport]:
     """Requests of the trips that start on ``date`` inside the zones, a seeded
     ``fraction`` of them, a seeded ``prebooked_share`` of those pre-booked.
+
+    ``complement``: the trips the same seed and ``fraction`` do *not* draw, e.g. the
+    background traffic to a ride-pooling sample (same seed, same fraction).
 
     Times are seconds from midnight of ``date``; pre-booked requests get request time 0.
     """
@@ -389,7 +393,11 @@ def trips_to_requests(
     if fraction < 1:
         keep = round(fraction * len(t))
         chosen = np.sort(nprng.choice(len(t), size=keep, replace=False)) if keep else np.array([], int)
-        report.add(f"not drawn in the seeded {fraction:.0%} sub-sample", len(t) - keep)
+        if complement:
+            chosen = np.setdiff1d(np.arange(len(t)), chosen)
+            report.add(f"drawn in the seeded {fraction:.0%} sub-sample (complement kept)", keep)
+        else:
+            report.add(f"not drawn in the seeded {fraction:.0%} sub-sample", len(t) - keep)
         t = t.iloc[chosen].reset_index(drop=True)
     if use_zones:
         o = positions.draw_points(t["pu_zone"].to_numpy(), nprng)

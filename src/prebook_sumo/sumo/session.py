@@ -146,6 +146,8 @@ class SumoSession(SumoProcess):
         seed: int,
         edgedata_period: float,
         extra_additional: tuple[Path, ...] = (),
+        route_files: tuple[Path, ...] = (),
+        scale: float = 1.0,
         gui: bool = False,
     ) -> None:
         self.net_file = Path(net_file)
@@ -156,6 +158,8 @@ class SumoSession(SumoProcess):
         self.seed = seed
         self.edgedata_period = edgedata_period
         self.extra_additional = extra_additional
+        self.route_files = route_files
+        self.scale = scale
         self.gui = gui
         super().__init__()
 
@@ -182,10 +186,28 @@ class SumoSession(SumoProcess):
             "--ignore-route-errors",
             "false",
         ]
+        if self.route_files:
+            # background traffic; --scale applies to loaded demand only, not to the fleet
+            # (inserted through the API)
+            cmd += ["--route-files", ",".join(str(p) for p in self.route_files), "--scale", f"{self.scale:g}"]
         return cmd
 
-    def teleports(self) -> int:
-        return int(self.api.simulation.getStartingTeleportNumber())
+    def teleports(self, fleet: set[str] | None = None) -> int:
+        """Vehicles teleported in the last step (of ``fleet`` only, if given)."""
+        if fleet is None:
+            return int(self.api.simulation.getStartingTeleportNumber())
+        return sum(vid in fleet for vid in self.api.simulation.getStartingTeleportIDList())
+
+    # -- traffic -----------------------------------------------------------------------
+    def edge_travel_times(self, edges: tuple[str, ...]) -> list[float]:
+        """SUMO's current travel time of each edge: length / mean speed of the vehicles on
+        it now (free flow on an empty edge)."""
+        get = self.api.edge.getTraveltime
+        return [float(get(e)) for e in edges]
+
+    def pending_vehicles(self) -> int:
+        """Loaded vehicles still waiting for a gap to be inserted (a jammed net's backlog)."""
+        return len(self.api.simulation.getPendingVehicles())
 
     # -- fleet -------------------------------------------------------------------------
     def add_parked_vehicle(self, vid: str, at: StopPlacement) -> None:
@@ -275,6 +297,10 @@ class SumoSession(SumoProcess):
             f'decel="{DECEL}"/>\n'
             f'  <edgeData id="fleet_edges" file="{self.output_dir / "edgedata.xml"}" '
             f'period="{self.edgedata_period:g}" excludeEmpty="true" withInternal="true"/>\n'
+            # the fleet alone, for traffic-impact studies with background traffic
+            f'  <edgeData id="fleet_only_edges" file="{self.output_dir / "edgedata_fleet.xml"}" '
+            f'period="{self.edgedata_period:g}" excludeEmpty="true" withInternal="true" '
+            f'vTypes="{FLEET_VTYPE}"/>\n'
             "</additional>\n"
         )
         return path
