@@ -106,6 +106,14 @@ def test_unknown_dispatcher_is_a_config_error():
         BaselineRun(cfg, "alonso_mora", Path("unused"))
 
 
+def test_background_traffic_is_refused_not_ignored(tmp_path: Path):
+    trips = tmp_path / "bg.rou.xml"
+    trips.write_text('<routes><trip id="a" depart="0" from="x" to="y"/></routes>')
+    cfg = load_config(DEMO_CONFIG, [f"background.file={trips}"])
+    with pytest.raises(ConfigError, match="does not take background traffic"):
+        BaselineRun(cfg, "greedy", tmp_path / "out")
+
+
 def test_cli_baseline_subcommand(tmp_path: Path, capsys):
     """`prebook-sumo baseline` runs, prints the summary and the audit, exit code 0."""
     from prebook_sumo.cli_baseline import register

@@ -98,6 +98,12 @@ class BaselineRun:
                 f"--dispatch-period {dispatch_period:g} must be >= simulation.step_length "
                 f"{cfg.simulation.step_length:g}"
             )
+        if cfg.background.file is not None:
+            raise ConfigError(
+                f"{cfg.source}: background.file is set, but the SUMO-dispatcher baseline does not take "
+                "background traffic (SUMO's --scale would scale its taxi customers too); compare "
+                "without background traffic (--set background.file=null)"
+            )
         self.cfg = cfg
         self.dispatcher = dispatcher
         self.dispatch_period = dispatch_period if dispatch_period is not None else cfg.operator.delta_t
