@@ -57,6 +57,11 @@ operator:
   t_short: 720
   t_rev: 720
   t_repo: 3600
+  alonso_mora:
+    # offer each request to its 20 soonest-arriving vehicles only (plus its current one):
+    # with 5,000 pre-bookings in the plans and idle vehicles at night, all-vehicle bundle
+    # growth made the day run ~12x slower (5.6 vs 65 simulated s per wall s at 0-0:15 h)
+    candidate_vehicles: 20
   fbo:
     n_batch_c: 2
     n_batch_max_s: 20
