@@ -16,6 +16,7 @@ from prebook_sumo.config import load_config
 from prebook_sumo.errors import ConfigError
 from prebook_sumo.outputs import REQUEST_COLUMNS, STOP_COLUMNS
 from prebook_sumo.simulation import initial_positions, load_requests
+from prebook_sumo.sumo.taxi import TaxiSession, TaxiSetup
 
 from conftest import DEMO_CONFIG
 
@@ -104,6 +105,24 @@ def test_unknown_dispatcher_is_a_config_error():
     cfg = load_config(DEMO_CONFIG, SHORT)
     with pytest.raises(ConfigError, match="greedyShared"):
         BaselineRun(cfg, "alonso_mora", Path("unused"))
+
+
+def test_routing_algorithm_is_passed_to_sumo_and_recorded(tmp_path: Path):
+    """SUMO's CH router (the fast choice on big nets) runs the same scenario to an
+    auditable result and the choice is written down; an unknown one is refused."""
+    cfg = load_config(DEMO_CONFIG, SHORT)
+    k = run_baseline(cfg, "greedyClosest", tmp_path / "ch", routing_algorithm="CH").kpis
+    note = json.loads((tmp_path / "ch" / "baseline.json").read_text())
+    assert note["routing_algorithm"] == "CH"
+    setup = TaxiSetup("greedy", 60.0, 4, 30.0, routing_algorithm="CH")
+    (tmp_path / "cmd").mkdir()
+    cmd = TaxiSession(
+        cfg.network.net_file, tmp_path / "cmd", setup, [], begin=0, step_length=1, seed=1, edgedata_period=900
+    )._command()
+    assert cmd[cmd.index("--routing-algorithm") + 1] == "CH"
+    assert k["served"] > 0 and audit_run(tmp_path / "ch").ok
+    with pytest.raises(ConfigError, match="--routing-algorithm 'fast'"):
+        BaselineRun(cfg, "greedy", tmp_path / "x", routing_algorithm="fast")
 
 
 def test_background_traffic_is_refused_not_ignored(tmp_path: Path):

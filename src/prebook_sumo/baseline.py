@@ -56,7 +56,7 @@ from prebook_sumo.model import RequestId, RequestKind, TripSpec, VehicleId
 from prebook_sumo.outputs import RequestRecord, RunOutputs, StopRecord
 from prebook_sumo.schedule import make_trip
 from prebook_sumo.simulation import RunResult, build_network, initial_positions, load_requests
-from prebook_sumo.sumo.taxi import DISPATCHERS, Customer, TaxiSession, TaxiSetup
+from prebook_sumo.sumo.taxi import DISPATCHERS, ROUTING_ALGORITHMS, Customer, TaxiSession, TaxiSetup
 
 log = logging.getLogger(__name__)
 
@@ -88,6 +88,7 @@ class BaselineRun:
         progress: bool | None = None,
         dispatch_period: float | None = None,
         dispatch_params: str = "",
+        routing_algorithm: str = "dijkstra",
     ) -> None:
         if dispatcher not in DISPATCHERS:
             raise ConfigError(
@@ -108,6 +109,12 @@ class BaselineRun:
         self.dispatcher = dispatcher
         self.dispatch_period = dispatch_period if dispatch_period is not None else cfg.operator.delta_t
         self.dispatch_params = dispatch_params
+        if routing_algorithm not in ROUTING_ALGORITHMS:
+            raise ConfigError(
+                f"--routing-algorithm {routing_algorithm!r} is unknown; "
+                f"choose one of {', '.join(ROUTING_ALGORITHMS)}"
+            )
+        self.routing_algorithm = routing_algorithm
         self.output_dir = Path(output_dir or cfg.output.dir)
         self.progress = cfg.output.progress if progress is None else progress
         self.params = cfg.service_params
@@ -142,6 +149,7 @@ class BaselineRun:
                 boarding_time=self.params.boarding_time,
                 speed_factor=self._speed_factor(sim.start),
                 dispatch_params=self.dispatch_params,
+                routing_algorithm=self.routing_algorithm,
             ),
             self._customers(),
             begin=sim.start,
@@ -385,6 +393,7 @@ class BaselineRun:
             "dispatcher": self.dispatcher,
             "dispatch_period_s": self.dispatch_period,
             "dispatch_params": self.dispatch_params,
+            "routing_algorithm": self.routing_algorithm,
             "sumo_version": _sumo_version(),
             "requests_by_kind": kinds,
             "max_wait": "customers not boarded by t_e + max_wait are removed (person.remove) and "
@@ -414,6 +423,7 @@ def run_baseline(
     progress: bool | None = None,
     dispatch_period: float | None = None,
     dispatch_params: str = "",
+    routing_algorithm: str = "dijkstra",
 ) -> RunResult:
     return BaselineRun(
         cfg,
@@ -422,4 +432,5 @@ def run_baseline(
         progress=progress,
         dispatch_period=dispatch_period,
         dispatch_params=dispatch_params,
+        routing_algorithm=routing_algorithm,
     ).run()

@@ -58,6 +58,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         metavar="K:V[,K:V]",
         help="SUMO --device.taxi.dispatch-algorithm.params, e.g. absLossThreshold:300 for greedyShared",
     )
+    b.add_argument(
+        "--routing-algorithm",
+        default="dijkstra",
+        choices=("dijkstra", "astar", "CH", "CHWrapper"),
+        help="SUMO's --routing-algorithm for the dispatcher (default dijkstra, SUMO's default; CH is "
+        "~20x faster on Manhattan but routes on edge weights refreshed every --weight-period)",
+    )
     b.add_argument("--quiet", action="store_true", help="no progress bar")
     b.add_argument("--no-audit", action="store_true", help="skip the audit of the outputs")
     b.add_argument(
@@ -92,6 +99,7 @@ def cmd_baseline(args: argparse.Namespace) -> int:
             progress=not args.quiet and cfg.output.progress,
             dispatch_period=args.dispatch_period,
             dispatch_params=args.dispatch_params,
+            routing_algorithm=args.routing_algorithm,
         )
     except KeyboardInterrupt:
         print(f"interrupted: partial outputs in {out}", file=sys.stderr)

@@ -35,6 +35,7 @@ log = logging.getLogger(__name__)
 TAXI_VTYPE = "taxi_fleet"
 CUSTOMER_VTYPE = "taxi_customer"
 DECEL = 4.5  # same as the fleet vType of our co-simulation
+ROUTING_ALGORITHMS = ("dijkstra", "astar", "CH", "CHWrapper")
 DISPATCHERS = ("greedy", "greedyClosest", "greedyShared", "routeExtension")
 RESERVATION_ASSIGNED = 4
 IDLE_HOLD = 1.0e7  # duration of a repaired idle stop ("until dispatched")
@@ -64,6 +65,9 @@ class TaxiSetup:
     boarding_time: float
     speed_factor: float = 1.0
     dispatch_params: str = ""  # KEY:VALUE[,KEY:VALUE], passed to --device.taxi.dispatch-algorithm.params
+    # SUMO's --routing-algorithm for the dispatcher's routes; "CH" (hierarchy rebuilt from
+    # the edge weights every --weight-period) is ~20x faster than the default on Manhattan
+    routing_algorithm: str = "dijkstra"
 
 
 class TaxiSession(SumoProcess):
@@ -127,6 +131,8 @@ class TaxiSession(SumoProcess):
         ]
         if s.dispatch_params:
             cmd += ["--device.taxi.dispatch-algorithm.params", s.dispatch_params]
+        if s.routing_algorithm != "dijkstra":
+            cmd += ["--routing-algorithm", s.routing_algorithm]
         return cmd
 
     def stops_ended(self) -> tuple[str, ...]:
