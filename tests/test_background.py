@@ -9,6 +9,7 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 import pytest
 
 from prebook_sumo.audit import audit_run
@@ -130,6 +131,7 @@ def test_background_traffic_in_sumo_with_live_times(tmp_path: Path, demo_network
             "simulation.drain=900",
             f"background.file={src}",
             "network.travel_times=live",
+            "network.travel_time_factor=2.0",  # the pre-booking estimate; live times replace it
             "network.live_interval=120",
             "operator.online=insertion",
             "output.progress=false",
@@ -155,6 +157,16 @@ def test_background_traffic_in_sumo_with_live_times(tmp_path: Path, demo_network
     )
     assert fleet_km == pytest.approx(k["fleet_km"]["total"], rel=0.01)
     assert k["served"] + k["rejected"] == k["requests"]
+    # on-demand promises are made on the live times at request time, not on the factor 2
+    req = pd.read_csv(out / "requests.csv")
+    ff = [
+        demo_network.travel_time(
+            Position(r.origin_edge, r.origin_pos), Position(r.destination_edge, r.destination_pos)
+        )
+        for r in req.itertuples()
+    ]
+    ratio = (req["direct_time"] - cfg.network.leg_overhead) / np.array(ff)
+    assert ratio.min() > 0.999 and ratio.median() < 1.3
 
 
 def test_scale_zero_runs_without_background_cars(tmp_path: Path, demo_network) -> None:

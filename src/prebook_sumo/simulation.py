@@ -495,6 +495,11 @@ class CoSimulation:
         states = [self._state(v, t) for v in self.vehicles.values()]
         plans = {v.id: tuple(v.queue) for v in self.vehicles.values()}
         for rid in new:
+            if self.live:
+                # the detour promise is made now, on the times the operator plans with now
+                # (not the factor-based estimate made when the demand was loaded)
+                self.trips[rid] = make_trip(self.trips[rid].request, self.network, self.params)
+                self.records[rid] = RequestRecord.of(self.trips[rid], self.params)
             self.operator.add_trips([self.trips[rid]])
         o0 = time.perf_counter()
         decision = self.operator.batch(t, states, plans, new)
