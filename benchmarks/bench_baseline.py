@@ -1,6 +1,13 @@
 """Our operator vs SUMO's taxi dispatchers on the demo scenario (1 h), side by side.
 
     python benchmarks/bench_baseline.py [--repeats 3] [--shares 0 0.25] [--output output/bench_baseline]
+        [--config CONFIG] [--routing-algorithm CH] [--set key=value ...]
+
+The Manhattan morning-peak table of the README/issue notes:
+
+    python benchmarks/bench_baseline.py --config configs/manhattan_base.yaml --repeats 1 \
+        --routing-algorithm CH --set simulation.start=25200 --set simulation.end=28800 \
+        --set operator.repositioning=true --output output/bench_baseline_manhattan
 
 Every run is its own `prebook-sumo` process (libsumo allows one simulation per process),
 run one after the other. Each configuration runs ``--repeats`` times; the outputs are
@@ -40,17 +47,28 @@ def main() -> int:
     ap.add_argument("--output", type=Path, default=Path("output/bench_baseline"))
     ap.add_argument("--config", type=Path, default=None)
     ap.add_argument("--skip-ours", action="store_true", help="only SUMO's dispatchers")
+    ap.add_argument("--routing-algorithm", default="dijkstra", help="SUMO's router for the dispatchers")
+    ap.add_argument(
+        "--set", dest="overrides", action="append", default=[], help="config override for all runs"
+    )
     a = ap.parse_args()
     out = a.output.resolve()
     exe = [sys.executable, "-m", "prebook_sumo"]
     rows = []
     for share in a.shares:
         tag = f"p{round(share * 100):02d}"
-        sets = ["--set", f"demand.prebooking_share={share}", "--quiet"]
+        sets = [
+            *(x for o in a.overrides for x in ("--set", o)),
+            "--set",
+            f"demand.prebooking_share={share}",
+            "--quiet",
+        ]
         cfg = [str(a.config)] if a.config else []
         variants = {} if a.skip_ours else {"ours": [*exe, "run", *cfg, *sets]}
         for d in DISPATCHERS:
-            variants[f"sumo_{d}"] = [*exe, "baseline", *cfg, "--dispatcher", d, *sets]
+            variants[f"sumo_{d}"] = [
+                *exe, "baseline", *cfg, "--dispatcher", d, "--routing-algorithm", a.routing_algorithm, *sets,
+            ]  # fmt: skip
         for name, cmd in variants.items():
             for r in range(a.repeats):
                 folder = out / f"{tag}_{name}_r{r}"
