@@ -132,6 +132,10 @@ class BaselineRun:
         self.teleports = 0
         self.removed_while_assigned = 0
         self.idle_repairs = 0
+        # taxis SUMO removed (an idle stop it could not brake for, and no stop left) and
+        # their last odometer reading, so the fleet km stay complete
+        self.lost_taxis: dict[VehicleId, float] = {}
+        self.last_odometer: dict[VehicleId, float] = {}
 
     # -- main loop -----------------------------------------------------------------------
     def run(self) -> RunResult:
@@ -187,6 +191,11 @@ class BaselineRun:
                 t = session.step()
                 self.sumo_seconds += time.perf_counter() - s0
                 self.teleports += session.teleports()
+                # not getIDList: a taxi pulling out of a parking stop is missing from it
+                for vid in sorted(session.arrived() & onboard.keys()):
+                    self._lose_taxi(vid, t, open_stops, watch)
+                for vid in onboard.keys() - self.lost_taxis.keys():
+                    self.last_odometer[vid] = session.odometer(vid)
                 if int(t // 3600) != last_hour:
                     last_hour = int(t // 3600)
                     self._calibrate(session, t)
@@ -198,7 +207,9 @@ class BaselineRun:
                         edge, pos = session.position(vid)
                         open_stops[vid] = _OpenStop(edge, pos, t, session.odometer(vid))
                         log.debug("t=%s %s stop started at %s %.2f", t, vid, edge, pos)
-                ended = [vid for vid in session.stops_ended() if vid in onboard]
+                ended = [
+                    vid for vid in session.stops_ended() if vid in onboard and vid not in self.lost_taxis
+                ]
                 for vid in {*open_stops, *ended}:
                     self._track_passengers(session, vid, t, open_stops, onboard, assigned_at)
                 for vid in ended:
@@ -220,6 +231,9 @@ class BaselineRun:
                     watch[vid] -= 1
                     if watch[vid] <= 0:
                         del watch[vid]
+                    if vid in self.lost_taxis:
+                        watch.pop(vid, None)
+                        continue
                     if vid not in open_stops or session.is_stopped(vid):
                         pass
                     else:  # a stop SUMO ended without reporting it (cancelled customer)
@@ -242,8 +256,11 @@ class BaselineRun:
                 for vid, stop in open_stops.items():  # services still in progress at the end
                     if stop.boarded or stop.alighted:
                         self._log_stop(outputs, vid, stop, t, len(onboard[vid]))
-                present = session.present()
-                odometers = {vid: session.odometer(vid) for vid in self.vehicle_ids if vid in present}
+                odometers = {
+                    vid: self.last_odometer[vid] if vid in self.lost_taxis else session.odometer(vid)
+                    for vid in self.vehicle_ids
+                    if vid in self.last_odometer
+                }
             except Exception as exc:  # SUMO may already be gone after an error
                 log.warning("could not read the final fleet state from SUMO: %s", exc)
             session.close()
@@ -267,7 +284,9 @@ class BaselineRun:
             network=self.network,
         )
         self._write_note(
-            removed_while_assigned=self.removed_while_assigned, idle_stop_repairs=self.idle_repairs
+            removed_while_assigned=self.removed_while_assigned,
+            idle_stop_repairs=self.idle_repairs,
+            taxis_removed_by_sumo={vid: t_lost for vid, t_lost in sorted(self.lost_taxis.items())},
         )
         if interrupted:
             raise KeyboardInterrupt
@@ -370,6 +389,18 @@ class BaselineRun:
         if not self.cfg.network.calibrate_sumo:
             return 1.0
         return 1.0 / self.network.factors.at(t)
+
+    def _lose_taxi(
+        self, vid: VehicleId, t: float, open_stops: dict[VehicleId, _OpenStop], watch: dict[VehicleId, int]
+    ) -> None:
+        """SUMO removed a taxi between two steps (an idle taxi that could not brake for its
+        idle stop and had no stop left, before :meth:`TaxiSession.keep_in_service` could
+        park it). The baseline goes on with a smaller fleet; the loss is written to
+        ``baseline.json``. Its passengers, if any, stay accounted for by their records."""
+        log.warning("t=%s: SUMO removed taxi %s (its idle stop failed); the fleet goes on without it", t, vid)
+        self.lost_taxis[vid] = t
+        open_stops.pop(vid, None)
+        watch.pop(vid, None)
 
     def _calibrate(self, session: TaxiSession, t: float) -> None:
         """Hourly travel-time factors: the same speed factor as our co-simulation."""

@@ -150,6 +150,10 @@ class TaxiSession(SumoProcess):
             vid, f"init_{vid}", typeID=TAXI_VTYPE, depart="now", departPos=f"{offset:.2f}", departSpeed="0"
         )
 
+    def arrived(self) -> set[str]:
+        """Vehicles SUMO removed from the simulation in the last step."""
+        return set(self.api.simulation.getArrivedIDList())
+
     def present(self) -> set[str]:
         return set(self.api.vehicle.getIDList())
 
