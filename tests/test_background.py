@@ -17,7 +17,7 @@ from prebook_sumo.background import ROUTE_FILE, prepare_background
 from prebook_sumo.config import load_config
 from prebook_sumo.demand import synthetic_requests, write_requests
 from prebook_sumo.errors import ConfigError, DemandError
-from prebook_sumo.live_times import MAX_SLOWDOWN, EdgeTimeSmoother
+from prebook_sumo.live_times import MAX_SLOWDOWN, EdgeTimeSmoother, EtaCorrector
 from prebook_sumo.model import Position
 from prebook_sumo.network import SumoNetwork, TravelTimeFactors
 from prebook_sumo.simulation import run
@@ -147,10 +147,9 @@ def test_background_traffic_in_sumo_with_live_times(tmp_path: Path, demo_network
     assert k["background_demand"]["trips_in_window"] > bg["inserted"] * 0.5
     assert k["traffic"]["background_km"] == pytest.approx(bg["km"], rel=0.05)
     assert 0 < k["traffic"]["fleet_share_of_vkt"] < 0.5
-    assert (
-        k["live_travel_times"]["updates"] >= 2
-        and k["live_travel_times"]["final_slowdown_over_free_flow"] >= 1
-    )
+    live = k["live_travel_times"]
+    assert live["updates"] >= 2 and live["final_slowdown_over_free_flow"] >= 1 and live["correction"]
+    assert live["correction_legs"] > 0 and 0.5 <= live["final_correction_factor"] <= 5
     fleet_km = sum(
         float(el.get("distance", 0)) / 1000
         for el in ET.parse(out / "edgedata_fleet.xml").getroot().iter("edge")
@@ -166,7 +165,7 @@ def test_background_traffic_in_sumo_with_live_times(tmp_path: Path, demo_network
         for r in req.itertuples()
     ]
     ratio = (req["direct_time"] - cfg.network.leg_overhead) / np.array(ff)
-    assert ratio.min() > 0.999 and ratio.median() < 1.3
+    assert ratio.min() > 0.9 and ratio.median() < 1.3  # the correction may go below 1
 
 
 def test_scale_zero_runs_without_background_cars(tmp_path: Path, demo_network) -> None:
@@ -179,3 +178,20 @@ def test_scale_zero_runs_without_background_cars(tmp_path: Path, demo_network) -
     k = run(cfg, tmp_path / "run").kpis
     assert k["background_trips"]["inserted"] == 0
     assert audit_run(tmp_path / "run").ok
+
+
+def test_eta_corrector_learns_the_missing_slowdown_without_chasing_itself() -> None:
+    c = EtaCorrector(window=50, min_legs=10)
+    assert c.update(0.0) == 1.0  # nothing known yet
+    for k in range(20):  # SUMO takes 1.7x the planned time; 30 s legs are ignored
+        c.add(plan_time=k, planned=k + 100.0, arrival=k + 170.0)
+        c.add(plan_time=k, planned=k + 30.0, arrival=k + 300.0)
+    assert c.legs == 20
+    assert c.update(100.0) == pytest.approx(1.7)
+    for k in range(50):  # plans made with the factor now come true: the factor holds
+        c.add(plan_time=200.0 + k, planned=200.0 + k + 170.0, arrival=200.0 + k + 170.0)
+    assert c.factor_at(150.0) == pytest.approx(1.7) and c.factor_at(50.0) == 1.0
+    assert c.update(400.0) == pytest.approx(1.7)
+    for k in range(50):  # traffic clears: realized = uncorrected time, factor back to 1
+        c.add(plan_time=500.0 + k, planned=500.0 + k + 170.0, arrival=500.0 + k + 100.0)
+    assert c.update(700.0) == pytest.approx(1.0)

@@ -84,6 +84,11 @@ class NetworkConfig:
         "exponential smoothing of each edge's time",
         **_range(0, 1, lo_open=True),
     )
+    live_correction: bool = _f(
+        True,
+        "travel_times=live: multiply the live times by the median ratio of realized to planned "
+        "time of the fleet's recent legs (what snapshots miss, e.g. red lights on empty edges)",
+    )
 
 
 @dataclass(frozen=True)

@@ -217,9 +217,10 @@ class SumoNetwork:
         until :meth:`set_live_edge_times` is called)."""
         return self._between(a, b)[0]
 
-    def set_live_edge_times(self, times: np.ndarray) -> None:
+    def set_live_edge_times(self, times: np.ndarray, factor: float = 1.0) -> None:
         """Plan from now on with these edge traversal times [s] (SUMO's measured ones,
-        smoothed), which already include congestion: the hourly factor becomes 1.
+        smoothed), which already include congestion: the hourly factor becomes ``factor``
+        (1, or an online correction of what the snapshots miss, see ``live_times``).
 
         The junction parts of the arcs (internal lanes, minor-link penalty) stay as they
         are. Cached rows are dropped and recomputed on demand. Times below free flow (a
@@ -235,7 +236,7 @@ class SumoNetwork:
         n = len(self.edge_ids)
         data = self._arc_fixed + self.edge_time[self._arc_dst]
         self._g_time = sp.csr_matrix((data, (self._arc_src, self._arc_dst)), shape=(n, n))
-        self.factors = TravelTimeFactors.constant(1.0)
+        self.factors = TravelTimeFactors.constant(factor)
         self._rows.clear()
         self._loop.clear()
 

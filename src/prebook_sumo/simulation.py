@@ -37,7 +37,7 @@ from prebook_sumo.calibration import calibrate
 from prebook_sumo.config import Config
 from prebook_sumo.demand import read_requests, split_prebooked, synthetic_requests
 from prebook_sumo.errors import DemandError, SimulationError
-from prebook_sumo.live_times import EdgeTimeSmoother
+from prebook_sumo.live_times import EdgeTimeSmoother, EtaCorrector
 from prebook_sumo.model import (
     Onboard,
     Position,
@@ -188,7 +188,9 @@ class CoSimulation:
         self.smoother = (
             EdgeTimeSmoother(self.network.free_time, cfg.network.live_smoothing) if self.live else None
         )
+        self.eta_corrector = EtaCorrector() if self.live and cfg.network.live_correction else None
         self.live_updates = 0
+        self.live_factor = 1.0
         self.rng = random.Random(cfg.simulation.seed)
         requests = load_requests(cfg, self.network, self.rng)
         self.trips: dict[RequestId, TripSpec] = {
@@ -468,6 +470,8 @@ class CoSimulation:
         kind = "+".join(k.value for k in (StopKind.PICKUP, StopKind.DROPOFF) if k in kinds)
         planned = [veh.planned_arrival.get((s.request_id, s.kind)) for s in veh.serving]
         plan = next((p for p in planned if p is not None), None)
+        if plan is not None and self.eta_corrector is not None:
+            self.eta_corrector.add(plan[0], plan[1], veh.arrival)
         self.outputs.add_stop(
             StopRecord(
                 vehicle=veh.id,
@@ -665,7 +669,9 @@ class CoSimulation:
         self.smoother.add(np.asarray(sample))
         if t < next_update:
             return next_update
-        self.network.set_live_edge_times(self.smoother.value)
+        if self.eta_corrector is not None:
+            self.live_factor = self.eta_corrector.update(t)
+        self.network.set_live_edge_times(self.smoother.value, self.live_factor)
         self.live_updates += 1
         return next_update + self.cfg.network.live_interval
 
@@ -678,6 +684,9 @@ class CoSimulation:
                 "interval_s": self.cfg.network.live_interval,
                 "smoothing": self.cfg.network.live_smoothing,
                 "final_slowdown_over_free_flow": self.smoother.slowdown(),
+                "correction": self.cfg.network.live_correction,
+                "final_correction_factor": self.live_factor,
+                "correction_legs": self.eta_corrector.legs if self.eta_corrector else 0,
             }
         if self.background is not None:
             out["background_demand"] = {
