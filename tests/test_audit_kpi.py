@@ -85,6 +85,24 @@ def test_audit_detects_over_capacity(demo_run, tmp_path):
     assert any("occupancy" in v for v in rep.violations)
 
 
+@pytest.mark.parametrize(("below_stop_log", "flagged"), [(0.004, False), (0.5, True)])
+def test_final_odometer_below_the_stop_log(demo_run, tmp_path, below_stop_log, flagged):
+    """A vehicle parked since its last stop has a final odometer equal to that stop's
+    reading, which vehicle_stops.csv rounds to 0.01 m (found on Manhattan: 16236.5 m vs
+    16236.5 m flagged); rounding is tolerated, a real gap is not."""
+    dst = tmp_path / "odo"
+    shutil.copytree(demo_run, dst)
+    stops = pd.read_csv(dst / "vehicle_stops.csv")
+    vid = stops["vehicle"].iloc[0]
+    odo = pd.read_csv(dst / "vehicle_odometers.csv")
+    odo.loc[odo["vehicle"] == vid, "odometer"] = (
+        stops[stops["vehicle"] == vid]["odometer"].max() - below_stop_log
+    )
+    odo.to_csv(dst / "vehicle_odometers.csv", index=False)
+    rep = audit_run(dst)
+    assert any("beyond its final odometer" in v for v in rep.violations) == flagged
+
+
 def test_distance_split_hand_computed():
     """Empty/occupied km follow the occupancy after each stop."""
     stops = pd.DataFrame(

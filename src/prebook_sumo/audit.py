@@ -23,6 +23,7 @@ from prebook_sumo.outputs import read_stops
 
 TIME_STEPS = 2  # allowed timing slack, in SUMO steps
 ODOMETER_REL_TOL = 0.01
+ODOMETER_ROUNDING = 0.01  # m: vehicle_stops.csv writes odometers to 0.01 m (a reading can round up)
 
 
 @dataclass
@@ -170,7 +171,7 @@ def audit_run(run_dir: Path) -> AuditReport:
         odo = pd.read_csv(odo_file).set_index("vehicle")["odometer"].to_dict()
         last = stops.groupby("vehicle")["odometer"].max().to_dict()
         for vid, d in last.items():
-            if vid in odo and d > odo[vid] + 1e-3:
+            if vid in odo and d > odo[vid] + ODOMETER_ROUNDING:
                 v.append(
                     f"vehicle {vid}: stop log odometer {d:.1f} m beyond its final odometer {odo[vid]:.1f} m"
                 )
