@@ -39,7 +39,10 @@ demand:
   file: ../sumo_net/manhattan/requests_day_20k.csv
   prebooking_share: 0.25
 operator:
-  online: alonso_mora
+  # insertion: live times start near free flow (the correction needs ~30 legs), and
+  # Alonso-Mora's bundle growth on 2.5x "faster" vehicles took >10 min per simulated
+  # 10 min here; insertion ran the peak hour in 5 min (measured, see README)
+  online: insertion
   prebooking: fbo
   repositioning: true
   alonso_mora:
