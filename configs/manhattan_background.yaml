@@ -39,9 +39,9 @@ demand:
   file: ../sumo_net/manhattan/requests_day_20k.csv
   prebooking_share: 0.25
 operator:
-  # insertion: live times start near free flow (the correction needs ~30 legs), and
-  # Alonso-Mora's bundle growth on 2.5x "faster" vehicles took >10 min per simulated
-  # 10 min here; insertion ran the peak hour in 5 min (measured, see README)
+  # insertion: live times start near free flow (the correction needs ~30 legs first), and
+  # Alonso-Mora's bundle growth on ~2.5x "faster" vehicles had simulated only 9 minutes
+  # after 9 minutes of wall time; insertion ran the whole peak hour in 5 min (measured)
   online: insertion
   prebooking: fbo
   repositioning: true
