@@ -16,7 +16,7 @@ from prebook_sumo.audit import audit_run
 from prebook_sumo.background import ROUTE_FILE, prepare_background
 from prebook_sumo.config import load_config
 from prebook_sumo.demand import synthetic_requests, write_requests
-from prebook_sumo.errors import ConfigError, DemandError
+from prebook_sumo.errors import ConfigError, DemandError, SimulationError
 from prebook_sumo.live_times import MAX_SLOWDOWN, EdgeTimeSmoother, EtaCorrector
 from prebook_sumo.model import Position
 from prebook_sumo.network import SumoNetwork, TravelTimeFactors
@@ -195,3 +195,20 @@ def test_eta_corrector_learns_the_missing_slowdown_without_chasing_itself() -> N
     for k in range(50):  # traffic clears: realized = uncorrected time, factor back to 1
         c.add(plan_time=500.0 + k, planned=500.0 + k + 170.0, arrival=500.0 + k + 100.0)
     assert c.update(700.0) == pytest.approx(1.0)
+
+
+def test_a_bad_sumo_background_file_keeps_sumos_own_error(tmp_path: Path) -> None:
+    """SUMO refuses the file at start; the user sees that, not a follow-up error."""
+    bad = tmp_path / "bg.rou.xml"
+    bad.write_text('<routes><trip id="x" depart="10" from="no_such_edge" to="also_not"/></routes>')
+    cfg = load_config(DEMO_CONFIG, ["simulation.end=300", f"background.file={bad}", "output.progress=false"])
+    with pytest.raises(SimulationError, match="could not start"):
+        run(cfg, tmp_path / "run")
+
+
+def test_background_ids_must_not_clash_with_the_fleet(tmp_path: Path) -> None:
+    clash = tmp_path / "bg.rou.xml"
+    clash.write_text('<routes><trip id="v003" depart="10" from="a" to="b"/></routes>')
+    cfg = load_config(DEMO_CONFIG, [f"background.file={clash}"])
+    with pytest.raises(DemandError, match="'v003' is also a fleet vehicle's id"):
+        prepare_background(cfg, {}, tmp_path, reserved_ids=frozenset({"v003"}))

@@ -125,6 +125,32 @@ def test_routing_algorithm_is_passed_to_sumo_and_recorded(tmp_path: Path):
         BaselineRun(cfg, "greedy", tmp_path / "x", routing_algorithm="fast")
 
 
+def test_a_taxi_sumo_removes_is_accounted_for(tmp_path: Path, monkeypatch):
+    """SUMO can remove an idle taxi whose idle stop failed (seen on Manhattan); the run
+    goes on, the taxi is listed in baseline.json and its km stay in the audit's check.
+    The removal is made by SUMO itself (vehicle.remove) in a real run."""
+    orig = TaxiSession.step
+    removed: list[str] = []
+
+    def step(self):
+        t = orig(self)
+        if t >= 300 and not removed:
+            idle = [v for v in sorted(self.present()) if v.startswith("v") and not self.passengers(v)]
+            removed.append(idle[0])
+            self.api.vehicle.remove(idle[0])
+        return t
+
+    monkeypatch.setattr(TaxiSession, "step", step)
+    cfg = load_config(DEMO_CONFIG, SHORT)
+    run_baseline(cfg, "greedy", tmp_path / "lost")
+    note = json.loads((tmp_path / "lost" / "baseline.json").read_text())
+    assert list(note["taxis_removed_by_sumo"]) == removed
+    odo = pd.read_csv(tmp_path / "lost" / "vehicle_odometers.csv")
+    assert removed[0] in set(odo["vehicle"]) and len(odo) == cfg.fleet.size
+    rep = audit_run(tmp_path / "lost")
+    assert rep.ok, rep.violations
+
+
 def test_background_traffic_is_refused_not_ignored(tmp_path: Path):
     trips = tmp_path / "bg.rou.xml"
     trips.write_text('<routes><trip id="a" depart="0" from="x" to="y"/></routes>')

@@ -55,17 +55,22 @@ class BackgroundDemand:
 
 
 def prepare_background(
-    cfg: Config, edge_lengths: dict[str, float], output_dir: Path
+    cfg: Config,
+    edge_lengths: dict[str, float],
+    output_dir: Path,
+    *,
+    reserved_ids: frozenset[str] = frozenset(),
 ) -> BackgroundDemand | None:
     """The background route file of a run (written into ``output_dir`` for a CSV
-    source), or None without background traffic."""
+    source), or None without background traffic. ``reserved_ids`` (the fleet's vehicle
+    ids) must not occur in a SUMO file: SUMO would refuse the fleet, or mix the two up."""
     src = cfg.background.file
     if src is None:
         return None
     begin = cfg.simulation.start
     until = cfg.simulation.end + cfg.simulation.drain
     if src.suffix.lower() == ".xml":
-        inside, outside = _count_xml(src, begin, until)
+        inside, outside = _count_xml(src, begin, until, reserved_ids)
         return BackgroundDemand(src, inside, outside, cfg.background.scale, src)
     try:
         trips = read_requests(src, edge_lengths=edge_lengths)
@@ -98,13 +103,18 @@ def prepare_background(
     return BackgroundDemand(path, len(keep), outside, cfg.background.scale, src)
 
 
-def _count_xml(path: Path, begin: float, until: float) -> tuple[int, int]:
+def _count_xml(path: Path, begin: float, until: float, reserved: frozenset[str]) -> tuple[int, int]:
     """Vehicles/trips of a SUMO route file inside and outside the window (flows count
     once; their departures are SUMO's business)."""
     inside = outside = 0
     try:
         for _, el in ET.iterparse(path):
             if el.tag in ("vehicle", "trip", "flow"):
+                if el.get("id") in reserved:
+                    raise DemandError(
+                        f"background.file = {path}: vehicle id {el.get('id')!r} is also a fleet vehicle's "
+                        "id; rename the background vehicles (e.g. randomTrips.py --prefix bg_)"
+                    )
                 dep = el.get("depart", el.get("begin", "0"))
                 try:
                     t = float(dep)

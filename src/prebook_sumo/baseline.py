@@ -195,7 +195,9 @@ class BaselineRun:
                 for vid in sorted(session.arrived() & onboard.keys()):
                     self._lose_taxi(vid, t, open_stops, watch)
                 for vid in onboard.keys() - self.lost_taxis.keys():
-                    self.last_odometer[vid] = session.odometer(vid)
+                    odo = session.odometer(vid)
+                    if odo >= 0:  # libsumo gives a large negative "invalid" value off the road
+                        self.last_odometer[vid] = odo
                 if int(t // 3600) != last_hour:
                     last_hour = int(t // 3600)
                     self._calibrate(session, t)
@@ -256,13 +258,13 @@ class BaselineRun:
                 for vid, stop in open_stops.items():  # services still in progress at the end
                     if stop.boarded or stop.alighted:
                         self._log_stop(outputs, vid, stop, t, len(onboard[vid]))
-                odometers = {
-                    vid: self.last_odometer[vid] if vid in self.lost_taxis else session.odometer(vid)
-                    for vid in self.vehicle_ids
-                    if vid in self.last_odometer
-                }
+                for vid in self.vehicle_ids:
+                    odo = -1.0 if vid in self.lost_taxis else session.odometer(vid)
+                    if odo >= 0:
+                        self.last_odometer[vid] = odo
             except Exception as exc:  # SUMO may already be gone after an error
                 log.warning("could not read the final fleet state from SUMO: %s", exc)
+            odometers = dict(self.last_odometer)  # the last valid reading of every taxi
             session.close()
         wall = time.perf_counter() - wall0
         if self.removed_while_assigned:

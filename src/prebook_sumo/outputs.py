@@ -170,6 +170,10 @@ class RunOutputs:
         self._stops.writerow(STOP_COLUMNS)
         (self.dir / "config.resolved.yaml").write_text(yaml.safe_dump(config_to_dict(cfg), sort_keys=False))
 
+    def close(self) -> None:
+        """Close the stop log without writing the rest (a run that failed)."""
+        self._stops_fh.close()
+
     def add_stop(self, s: StopRecord) -> None:
         self._stops.writerow(
             [
@@ -204,6 +208,7 @@ class RunOutputs:
         interrupted: bool,
         network: Any,
         extra: dict[str, Any] | None = None,
+        fleet_ids: frozenset[str] | None = None,
     ) -> dict[str, Any]:
         """Write the tables and ``kpis.json``; ``extra`` adds sections (live travel
         times, background demand) to the KPIs."""
@@ -237,9 +242,8 @@ class RunOutputs:
         kpis.update(extra or {})
         tripinfo = self.dir / "tripinfo.xml"
         if self.cfg.background.file is not None and tripinfo.is_file():
-            kpis["background_trips"] = background_trips(
-                tripinfo, set(odometers) | set(stops["vehicle"].astype(str))
-            )
+            fleet = set(fleet_ids or ()) | set(odometers) | set(stops["vehicle"].astype(str))
+            kpis["background_trips"] = background_trips(tripinfo, fleet)
         (self.dir / "kpis.json").write_text(
             json.dumps(kpis, indent=2, allow_nan=False, default=_json_default)
         )

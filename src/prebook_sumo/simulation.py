@@ -87,6 +87,8 @@ class _Vehicle:
     planned_arrival: dict[tuple[RequestId, StopKind], tuple[float, float]] = field(default_factory=dict)
     boarded: list[RequestId] = field(default_factory=list)
     alighted: list[RequestId] = field(default_factory=list)
+    # live ETA correction: the first plan of the drive to the next stop (key, time, arrival)
+    leg_plan: tuple[tuple[RequestId, StopKind], float, float] | None = None
 
 
 def _groups(stops: Sequence[Stop]) -> list[list[Stop]]:
@@ -202,6 +204,7 @@ class CoSimulation:
         self.fleet_ids = frozenset(self.vehicles)
         self.background: BackgroundDemand | None = None
         self.background_pending = 0
+        self.stopped_at = math.nan
         self.operator = Operator(cfg, self.network, self.params)
         self.outputs = RunOutputs(self.output_dir, cfg, self.params)
         self.session: SumoSession | None = None
@@ -220,7 +223,10 @@ class CoSimulation:
         sim = cfg.simulation
         wall0 = time.perf_counter()
         self.background = prepare_background(
-            cfg, dict(zip(self.network.edge_ids, self.network.length.tolist(), strict=True)), self.output_dir
+            cfg,
+            dict(zip(self.network.edge_ids, self.network.length.tolist(), strict=True)),
+            self.output_dir,
+            reserved_ids=self.fleet_ids,
         )
         self.session = SumoSession(
             cfg.network.net_file,
@@ -288,6 +294,9 @@ class CoSimulation:
             log.warning(
                 "interrupted at t=%s: writing partial outputs", self.session.time if self.session else "?"
             )
+        except Exception:
+            self.outputs.close()  # the error goes to the user; no half-written file stays open
+            raise
         finally:
             if bar is not None:
                 bar.close()
@@ -298,7 +307,11 @@ class CoSimulation:
             end_odometers = self._final_odometers()
             if self.session is not None:
                 if self.background is not None:
-                    self.background_pending = self.session.pending_vehicles()
+                    try:
+                        self.background_pending = self.session.pending_vehicles()
+                        self.stopped_at = self.session.time
+                    except SimulationError:  # SUMO never started: keep its own error
+                        pass
                 self.session.close()
         wall = time.perf_counter() - wall0
         kpis = self.outputs.write(
@@ -315,6 +328,7 @@ class CoSimulation:
             interrupted=interrupted,
             network=self.network,
             extra=self._extra_kpis(),
+            fleet_ids=self.fleet_ids,
         )
         if interrupted:
             raise KeyboardInterrupt
@@ -470,8 +484,11 @@ class CoSimulation:
         kind = "+".join(k.value for k in (StopKind.PICKUP, StopKind.DROPOFF) if k in kinds)
         planned = [veh.planned_arrival.get((s.request_id, s.kind)) for s in veh.serving]
         plan = next((p for p in planned if p is not None), None)
-        if plan is not None and self.eta_corrector is not None:
-            self.eta_corrector.add(plan[0], plan[1], veh.arrival)
+        if self.eta_corrector is not None and veh.leg_plan is not None:
+            key, plan_t, planned_t = veh.leg_plan
+            if key in {(s.request_id, s.kind) for s in veh.serving}:
+                self.eta_corrector.add(plan_t, planned_t, veh.arrival)
+            veh.leg_plan = None
         self.outputs.add_stop(
             StopRecord(
                 vehicle=veh.id,
@@ -583,6 +600,12 @@ class CoSimulation:
         if ev.feasible:
             for s, timing in zip(veh.queue, ev.timings, strict=True):
                 veh.planned_arrival[(s.request_id, s.kind)] = (t, timing.arrival)
+            if self.eta_corrector is not None and veh.queue and not veh.at_stop and self.live_updates > 0:
+                # a pure drive to the next stop, planned on live times: what the correction
+                # learns from (not spans over several stops, not the pre-booking plan)
+                key = (veh.queue[0].request_id, veh.queue[0].kind)
+                if veh.leg_plan is None or veh.leg_plan[0] != key:
+                    veh.leg_plan = (key, t, ev.timings[0].arrival)
 
     def _push(self, veh: _Vehicle, start: Position, t: float) -> None:
         """Send the vehicle's queue to SUMO as route + stops, starting at ``start``."""
@@ -695,6 +718,8 @@ class CoSimulation:
                 "trips_outside_window": self.background.outside_window,
                 "scale": self.background.scale,
                 "not_inserted_at_end": self.background_pending,
+                # trips departing after this were never loaded: the run ended before them
+                "simulation_stopped_at": self.stopped_at,
             }
         return out
 
