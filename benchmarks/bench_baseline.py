@@ -29,7 +29,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from prebook_sumo.compare import to_markdown, write_comparison
+from prebook_sumo.results.compare import to_markdown, write_comparison
 
 DISPATCHERS = ("greedy", "greedyClosest", "greedyShared", "routeExtension")
 

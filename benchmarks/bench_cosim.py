@@ -16,7 +16,7 @@ import tempfile
 from pathlib import Path
 
 from prebook_sumo.config import load_config
-from prebook_sumo.simulation import run
+from prebook_sumo.simulation.loop import run
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -61,8 +61,8 @@ def main() -> None:
 def _background(folder: Path, per_hour: float, hours: float) -> Path:
     import random
 
-    from prebook_sumo.demand import synthetic_requests, write_requests
-    from prebook_sumo.network import SumoNetwork
+    from prebook_sumo.data.demand import synthetic_requests, write_requests
+    from prebook_sumo.network.oracle import SumoNetwork
 
     net = SumoNetwork(ROOT / "sumo_net" / "demo" / "demo.net.xml")
     trips = synthetic_requests(

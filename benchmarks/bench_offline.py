@@ -22,10 +22,10 @@ from pathlib import Path
 
 from prebook_sumo.config import FboConfig, InsertionConfig
 from prebook_sumo.model import ServiceParams
-from prebook_sumo.network import SumoNetwork
-from prebook_sumo.offline.fbo import FboPlanner
-from prebook_sumo.offline.insertion import InsertionPlanner
-from prebook_sumo.offline.study import make_instance
+from prebook_sumo.network.oracle import SumoNetwork
+from prebook_sumo.planning.offline.fbo import FboPlanner
+from prebook_sumo.planning.offline.insertion import InsertionPlanner
+from prebook_sumo.studies.offline import make_instance
 
 DAY = 24 * 3600.0
 

@@ -27,13 +27,13 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 
 from prebook_sumo.config import AlonsoMoraConfig
-from prebook_sumo.demand import synthetic_requests
+from prebook_sumo.data.demand import synthetic_requests
 from prebook_sumo.model import Onboard, Position, RequestId, ServiceParams, StopKind, TripSpec, VehicleState
-from prebook_sumo.network import SumoNetwork
-from prebook_sumo.online.alonso_mora import AlonsoMoraAssigner
-from prebook_sumo.online.ilp import CpSatBackend, HighsBackend, ScipBackend, SolverOptions, solve
-from prebook_sumo.planning import OnlineProblem
-from prebook_sumo.schedule import Schedule, evaluate, make_trip
+from prebook_sumo.network.oracle import SumoNetwork
+from prebook_sumo.planning.interfaces import OnlineProblem
+from prebook_sumo.planning.online.alonso_mora import AlonsoMoraAssigner
+from prebook_sumo.planning.online.ilp import CpSatBackend, HighsBackend, ScipBackend, SolverOptions, solve
+from prebook_sumo.planning.schedule import Schedule, evaluate, make_trip
 
 ROOT = Path(__file__).resolve().parents[1]
 

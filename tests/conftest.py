@@ -14,6 +14,6 @@ SHARED_DATA = ROOT.parent / "shared" / "data"
 
 @pytest.fixture(scope="session")
 def demo_network():
-    from prebook_sumo.network import SumoNetwork
+    from prebook_sumo.network.oracle import SumoNetwork
 
     return SumoNetwork(DEMO_NET, leg_overhead=0.0)

@@ -1,6 +1,6 @@
 """The Alonso-Mora assigner against an exhaustive brute force, plus behaviour cases.
 
-The brute force is independent of ``prebook_sumo.bundles``: it tries every subset of
+The brute force is independent of ``prebook_sumo.planning.bundles``: it tries every subset of
 assignable requests on every vehicle and every stop order of it (pruning a partial order
 only when that prefix itself already breaks a time window, ride time or capacity), scores
 complete orders with ``schedule.evaluate``, and combines vehicles by dynamic programming
@@ -16,9 +16,9 @@ import pytest
 
 from prebook_sumo.config import AlonsoMoraConfig
 from prebook_sumo.model import Onboard, Request, RequestKind, StopKind, VehicleState
-from prebook_sumo.online.alonso_mora import AlonsoMoraAssigner
-from prebook_sumo.planning import OnlineProblem
-from prebook_sumo.schedule import best_insertion, evaluate, make_trip, stops_for
+from prebook_sumo.planning.interfaces import OnlineProblem
+from prebook_sumo.planning.online.alonso_mora import AlonsoMoraAssigner
+from prebook_sumo.planning.schedule import best_insertion, evaluate, make_trip, stops_for
 
 from fakes import PARAMS, PlaneOracle, pos, random_request
 
@@ -334,7 +334,7 @@ def test_problem_validation():
 
 def test_backends_agree_on_assignment_ilps():
     """CP-SAT, HiGHS and SCIP reach the same optimum on the assigner's own ILPs."""
-    from prebook_sumo.online.ilp import BACKENDS, SolverOptions, solve
+    from prebook_sumo.planning.online.ilp import BACKENDS, SolverOptions, solve
 
     assigner = AlonsoMoraAssigner()
     n_columns = 0

@@ -8,10 +8,10 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-from prebook_sumo.audit import audit_run
 from prebook_sumo.config import load_config
-from prebook_sumo.kpi import distance_split
-from prebook_sumo.simulation import run
+from prebook_sumo.results.audit import audit_run
+from prebook_sumo.results.kpi import distance_split
+from prebook_sumo.simulation.loop import run
 
 from conftest import DEMO_CONFIG
 

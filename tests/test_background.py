@@ -12,15 +12,15 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from prebook_sumo.audit import audit_run
-from prebook_sumo.background import ROUTE_FILE, prepare_background
 from prebook_sumo.config import load_config
-from prebook_sumo.demand import synthetic_requests, write_requests
+from prebook_sumo.data.demand import synthetic_requests, write_requests
 from prebook_sumo.errors import ConfigError, DemandError, SimulationError
-from prebook_sumo.live_times import MAX_SLOWDOWN, EdgeTimeSmoother, EtaCorrector
 from prebook_sumo.model import Position
-from prebook_sumo.network import SumoNetwork, TravelTimeFactors
-from prebook_sumo.simulation import run
+from prebook_sumo.network.live_times import MAX_SLOWDOWN, EdgeTimeSmoother, EtaCorrector
+from prebook_sumo.network.oracle import SumoNetwork, TravelTimeFactors
+from prebook_sumo.results.audit import audit_run
+from prebook_sumo.simulation.loop import run
+from prebook_sumo.sumo.background import ROUTE_FILE, prepare_background
 
 from conftest import DEMO_CONFIG, DEMO_NET
 

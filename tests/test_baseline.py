@@ -10,12 +10,12 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-from prebook_sumo.audit import audit_run
 from prebook_sumo.baseline import BaselineRun, run_baseline
 from prebook_sumo.config import load_config
 from prebook_sumo.errors import ConfigError
-from prebook_sumo.outputs import REQUEST_COLUMNS, STOP_COLUMNS
-from prebook_sumo.simulation import initial_positions, load_requests
+from prebook_sumo.results.audit import audit_run
+from prebook_sumo.results.writers import REQUEST_COLUMNS, STOP_COLUMNS
+from prebook_sumo.simulation.loop import initial_positions, load_requests
 from prebook_sumo.sumo.taxi import TaxiSession, TaxiSetup
 
 from conftest import DEMO_CONFIG
@@ -161,7 +161,7 @@ def test_background_traffic_is_refused_not_ignored(tmp_path: Path):
 
 def test_cli_baseline_subcommand(tmp_path: Path, capsys):
     """`prebook-sumo baseline` runs, prints the summary and the audit, exit code 0."""
-    from prebook_sumo.cli_baseline import register
+    from prebook_sumo.cli.baseline import register
 
     parser = argparse.ArgumentParser()
     register(parser.add_subparsers(dest="command", required=True))

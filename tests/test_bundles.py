@@ -7,9 +7,9 @@ import random
 
 import pytest
 
-from prebook_sumo.bundles import best_schedule, grow_bundles, shareable_pairs, virtual_vehicle
 from prebook_sumo.model import EndConstraint, Onboard, Request, RequestKind, StopKind, VehicleState
-from prebook_sumo.schedule import evaluate, make_trip, stops_for
+from prebook_sumo.planning.bundles import best_schedule, grow_bundles, shareable_pairs, virtual_vehicle
+from prebook_sumo.planning.schedule import evaluate, make_trip, stops_for
 
 from fakes import PARAMS, PlaneOracle, pos, random_request, random_vehicle
 
@@ -207,9 +207,9 @@ def test_memo_oracle_answers_like_the_oracle():
     """Memoised answers equal the wrapped oracle's, across hours of the SUMO net's factors."""
     from pathlib import Path
 
-    from prebook_sumo.bundles import MemoOracle
     from prebook_sumo.model import Position
-    from prebook_sumo.network import SumoNetwork, TravelTimeFactors
+    from prebook_sumo.network.oracle import SumoNetwork, TravelTimeFactors
+    from prebook_sumo.planning.bundles import MemoOracle
 
     net_file = Path(__file__).resolve().parents[1] / "sumo_net/demo/demo.net.xml"
     factors = TravelTimeFactors(tuple(1.0 + 0.05 * h for h in range(24)))

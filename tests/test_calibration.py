@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import pytest
 
-from prebook_sumo.calibration import calibrate, fit_speed_factors
-from prebook_sumo.network import SumoNetwork
+from prebook_sumo.network.calibration import calibrate, fit_speed_factors
+from prebook_sumo.network.oracle import SumoNetwork
 
 
 def test_fit_finds_speed_factor_of_a_known_law():

@@ -10,10 +10,10 @@ import pandas as pd
 import pytest
 
 from prebook_sumo.baseline import run_baseline
-from prebook_sumo.compare import COLUMNS, compare_row, to_markdown, write_comparison
 from prebook_sumo.config import load_config
 from prebook_sumo.errors import PrebookSumoError
-from prebook_sumo.simulation import run
+from prebook_sumo.results.compare import COLUMNS, compare_row, to_markdown, write_comparison
+from prebook_sumo.simulation.loop import run
 
 from conftest import DEMO_CONFIG
 
@@ -85,7 +85,7 @@ def test_markdown_rounds_numbers():
 
 def test_cli_compare(two_runs, tmp_path: Path, capsys):
     """`prebook-sumo compare` prints the table and writes the three files."""
-    from prebook_sumo.cli_baseline import register
+    from prebook_sumo.cli.baseline import register
 
     parser = argparse.ArgumentParser()
     register(parser.add_subparsers(dest="command", required=True))

@@ -12,10 +12,10 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from prebook_sumo.audit import audit_run
 from prebook_sumo.config import load_config
 from prebook_sumo.model import Position
-from prebook_sumo.simulation import CoSimulation, run
+from prebook_sumo.results.audit import audit_run
+from prebook_sumo.simulation.loop import CoSimulation, run
 from prebook_sumo.sumo import SumoSession
 
 from conftest import DEMO_CONFIG, DEMO_NET, ROOT

@@ -10,7 +10,7 @@ import pytest
 
 from prebook_sumo.config import FboConfig
 from prebook_sumo.model import RequestKind
-from prebook_sumo.offline.fbo import (
+from prebook_sumo.planning.offline.fbo import (
     EndState,
     FboPlanner,
     batch_bundles,
@@ -18,7 +18,7 @@ from prebook_sumo.offline.fbo import (
     make_batches,
     solve_window,
 )
-from prebook_sumo.schedule import evaluate, make_trip
+from prebook_sumo.planning.schedule import evaluate, make_trip
 
 from fakes import PARAMS, PlaneOracle, random_request, random_vehicle
 

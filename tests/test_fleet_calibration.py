@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from prebook_sumo.fleet_calibration import FleetPoint, smallest_fleet
+from prebook_sumo.studies.fleet_size import FleetPoint, smallest_fleet
 
 
 def _curve(n: int) -> FleetPoint:

@@ -5,8 +5,8 @@ from __future__ import annotations
 import pytest
 
 from prebook_sumo.model import Request, RequestKind, VehicleState
-from prebook_sumo.operator import split_by_horizon
-from prebook_sumo.schedule import evaluate, make_trip, stops_for
+from prebook_sumo.planning.operator import split_by_horizon
+from prebook_sumo.planning.schedule import evaluate, make_trip, stops_for
 
 from fakes import PARAMS, PlaneOracle, pos
 
@@ -52,7 +52,7 @@ def test_everything_visible_without_prebookings_beyond_t_rev():
 
 
 def test_horizon_grid_respects_t_rev_ge_t_short():
-    from prebook_sumo.horizon_study import grid
+    from prebook_sumo.studies.horizons import grid
 
     pairs = grid([360, 720, 1080])
     assert len(pairs) == 6 and all(r >= s for s, r in pairs)
@@ -61,7 +61,7 @@ def test_horizon_grid_respects_t_rev_ge_t_short():
 @pytest.mark.sumo
 def test_horizon_study_small(tmp_path):
     """The horizon study runs real co-simulations and writes its table and heat maps."""
-    from prebook_sumo.horizon_study import run_horizon_study
+    from prebook_sumo.studies.horizons import run_horizon_study
 
     from conftest import DEMO_CONFIG
 

@@ -6,8 +6,8 @@ import pytest
 
 from prebook_sumo.config import load_config
 from prebook_sumo.model import Request, RequestKind, StopKind, VehicleState
-from prebook_sumo.operator import Operator
-from prebook_sumo.schedule import evaluate, make_trip, stops_for
+from prebook_sumo.planning.operator import Operator
+from prebook_sumo.planning.schedule import evaluate, make_trip, stops_for
 
 from conftest import DEMO_CONFIG
 from fakes import PlaneOracle, pos

@@ -12,11 +12,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from prebook_sumo import cli_data
+from prebook_sumo.cli import data as cli_data
+from prebook_sumo.data.netbuild import Manifest, build_net, check_net
 from prebook_sumo.errors import NetworkError
 from prebook_sumo.model import Position
-from prebook_sumo.netbuild import Manifest, build_net, check_net
-from prebook_sumo.network import SumoNetwork
+from prebook_sumo.network.oracle import SumoNetwork
 
 DATA = Path(__file__).resolve().parents[2] / "shared" / "data"
 MATSIM = DATA / "manhattan" / "manhattan_matsim_network.xml"

@@ -10,7 +10,7 @@ import pytest
 
 from prebook_sumo.config import FboConfig, InsertionConfig
 from prebook_sumo.model import Request, RequestKind, StopKind, VehicleState
-from prebook_sumo.offline.fbo import (
+from prebook_sumo.planning.offline.fbo import (
     EndState,
     FboPlanner,
     _is_solution,
@@ -20,8 +20,8 @@ from prebook_sumo.offline.fbo import (
     make_batches,
     solve_window,
 )
-from prebook_sumo.offline.insertion import InsertionPlanner, VehiclePlan, fast_best_insertion
-from prebook_sumo.schedule import best_insertion, evaluate, make_trip
+from prebook_sumo.planning.offline.insertion import InsertionPlanner, VehiclePlan, fast_best_insertion
+from prebook_sumo.planning.schedule import best_insertion, evaluate, make_trip
 
 from fakes import PARAMS, PlaneOracle, pos, random_request, random_vehicle
 
@@ -258,8 +258,8 @@ def test_study_tool_writes_table_and_plot(tmp_path):
     """The study runs all planner variants on the same request sets and writes CSV + PNG."""
     import pandas as pd
 
-    from prebook_sumo.network import SumoNetwork
-    from prebook_sumo.offline.study import run_study
+    from prebook_sumo.network.oracle import SumoNetwork
+    from prebook_sumo.studies.offline import run_study
 
     from conftest import DEMO_NET
 

@@ -8,7 +8,7 @@ import random
 
 import pytest
 
-from prebook_sumo.online.ilp import (
+from prebook_sumo.planning.online.ilp import (
     BACKENDS,
     AssignmentModel,
     AssignmentSolution,

@@ -8,7 +8,11 @@ import random
 import pytest
 
 from prebook_sumo.model import VehicleState
-from prebook_sumo.online.repositioning import RepositionCandidate, assign_repositioning, eligible_cost
+from prebook_sumo.planning.online.repositioning import (
+    RepositionCandidate,
+    assign_repositioning,
+    eligible_cost,
+)
 
 from fakes import PlaneOracle, pos
 

@@ -17,7 +17,7 @@ from prebook_sumo.model import (
     StopKind,
     VehicleState,
 )
-from prebook_sumo.schedule import best_insertion, evaluate, make_trip, stops_for
+from prebook_sumo.planning.schedule import best_insertion, evaluate, make_trip, stops_for
 
 from fakes import PARAMS, PlaneOracle, pos, random_request, random_vehicle
 

@@ -264,7 +264,7 @@ def test_completed_runs_are_skipped_on_rerun(local_study: tuple[Path, object]) -
 @pytest.mark.sumo
 def test_a_failing_run_does_not_stop_the_others(tmp_path: Path) -> None:
     """A run that raises inside its worker is reported with its error; the others complete."""
-    from prebook_sumo.cli import main
+    from prebook_sumo.cli.main import main
 
     bad = tmp_path / "bad_requests.csv"
     bad.write_text("id,kind\nr1,on_demand\n")  # exists (the loader is happy), unreadable at run time

@@ -11,12 +11,10 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from prebook_sumo import cli_data
-from prebook_sumo.demand import read_requests
-from prebook_sumo.errors import DemandError
-from prebook_sumo.model import RequestKind
-from prebook_sumo.netbuild import build_net
-from prebook_sumo.tlc import (
+from prebook_sumo.cli import data as cli_data
+from prebook_sumo.data.demand import read_requests
+from prebook_sumo.data.netbuild import build_net
+from prebook_sumo.data.tlc import (
     EmpiricalOD,
     NetworkPositions,
     TaxiZones,
@@ -24,6 +22,8 @@ from prebook_sumo.tlc import (
     read_trips,
     trips_to_requests,
 )
+from prebook_sumo.errors import DemandError
+from prebook_sumo.model import RequestKind
 
 DATA = Path(__file__).resolve().parents[2] / "shared" / "data"
 SAMPLE = DATA / "nyc_tlc" / "trips_sample_2019-03.csv"
@@ -226,7 +226,7 @@ def test_empirical_generator_is_seeded(sample: pd.DataFrame, positions: NetworkP
 
 def test_cli_demand_writes_a_valid_request_file(tmp_path: Path, net_file: Path, capsys) -> None:
     """`demand --empirical` writes a request CSV that read_requests accepts on the net."""
-    from prebook_sumo.network import SumoNetwork
+    from prebook_sumo.network.oracle import SumoNetwork
 
     out = tmp_path / "req.csv"
     argv = ["demand", "--net", str(net_file), "--zones", str(ZONES), "--empirical", str(SAMPLE)]

@@ -1,7 +1,7 @@
 """Offline pre-booking study: FBO (N_batch^max,s x N_batch^c) vs Insertion (N_insert^max,v).
 
 Writes offline_study.csv, offline_study_summary.csv and offline_study.png into --out
-(columns: see prebook_sumo.offline.study). Example (the seed study's grid, demo net):
+(columns: see prebook_sumo.studies.offline). Example (the seed study's grid, demo net):
 
     python tools/offline_study.py --out output/offline_study --requests 300 --vehicles 10
 """
@@ -11,8 +11,8 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from prebook_sumo.network import SumoNetwork
-from prebook_sumo.offline.study import SEED_FBO_GRID, SEED_INSERTION_GRID, run_study, summarize
+from prebook_sumo.network.oracle import SumoNetwork
+from prebook_sumo.studies.offline import SEED_FBO_GRID, SEED_INSERTION_GRID, run_study, summarize
 
 
 def _pairs(text: str) -> tuple[tuple[int, int], ...]:

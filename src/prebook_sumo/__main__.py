@@ -2,6 +2,6 @@
 
 import sys
 
-from prebook_sumo.cli import main
+from prebook_sumo.cli.main import main
 
 sys.exit(main())

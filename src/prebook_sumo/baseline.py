@@ -1,11 +1,11 @@
 """Peer baseline: the same scenario served by SUMO's built-in taxi dispatchers.
 
-The scenario is built exactly as in :mod:`prebook_sumo.simulation` (same net, seed,
+The scenario is built exactly as in :mod:`prebook_sumo.simulation.loop` (same net, seed,
 requests, fleet size, seeded initial positions, capacity, boarding time, max wait), but
 SUMO's taxi device plans the fleet (``greedy``, ``greedyClosest``, ``greedyShared`` or
 ``routeExtension``, called every ``operator.delta_t`` unless ``dispatch_period`` is
 given). The outputs are those of our runs (``requests.csv``, ``vehicle_stops.csv``,
-``vehicle_odometers.csv``, ``kpis.json`` by :func:`prebook_sumo.kpi.compute_kpis`,
+``vehicle_odometers.csv``, ``kpis.json`` by :func:`prebook_sumo.results.kpi.compute_kpis`,
 ``config.resolved.yaml``, ``tripinfo.xml``, ``edgedata.xml``) plus ``baseline.json``
 (dispatcher and how the service rules were mapped), so ``prebook-sumo audit`` and
 ``prebook-sumo compare`` read them.
@@ -53,9 +53,9 @@ from typing import Any
 from prebook_sumo.config import Config
 from prebook_sumo.errors import ConfigError
 from prebook_sumo.model import RequestId, RequestKind, TripSpec, VehicleId
-from prebook_sumo.outputs import RequestRecord, RunOutputs, StopRecord
-from prebook_sumo.schedule import make_trip
-from prebook_sumo.simulation import RunResult, build_network, initial_positions, load_requests
+from prebook_sumo.planning.schedule import make_trip
+from prebook_sumo.results.writers import RequestRecord, RunOutputs, StopRecord
+from prebook_sumo.simulation.loop import RunResult, build_network, initial_positions, load_requests
 from prebook_sumo.sumo.taxi import DISPATCHERS, ROUTING_ALGORITHMS, Customer, TaxiSession, TaxiSetup
 
 log = logging.getLogger(__name__)

@@ -285,7 +285,7 @@ def execute_task(task: RunTask) -> RunOutcome:
     """Run one task in the current process: a failure is written to ``error.txt`` and returned,
     never raised (a KeyboardInterrupt is: the run's partial outputs say ``interrupted``)."""
     from prebook_sumo.config import load_config
-    from prebook_sumo.simulation import run
+    from prebook_sumo.simulation.loop import run
 
     if task.run_dir.exists():
         shutil.rmtree(task.run_dir)  # an incomplete or failed earlier attempt

@@ -1,0 +1,127 @@
+"""Subcommands ``baseline`` (SUMO's own taxi dispatchers on our scenario) and ``compare``.
+
+``cli.py`` calls :func:`register` with its subparsers; each handler returns the exit
+code, user errors raise :class:`~prebook_sumo.errors.PrebookSumoError`.
+
+Examples::
+
+    prebook-sumo baseline --dispatcher greedyShared --output output/sumo_greedyShared
+    prebook-sumo baseline configs/demo.yaml --dispatcher routeExtension \\
+        --set demand.prebooking_share=0.25 --quiet
+    prebook-sumo compare output/demo output/sumo_* --output output/compare
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from prebook_sumo.errors import PrebookSumoError
+
+DISPATCHERS = ("greedy", "greedyClosest", "greedyShared", "routeExtension")  # = sumo.taxi.DISPATCHERS
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    """Add ``baseline`` and ``compare`` to the main CLI's subparsers."""
+    b = subparsers.add_parser(
+        "baseline",
+        help="run the same scenario with one of SUMO's built-in taxi dispatchers",
+        description="Run the scenario of CONFIG (net, requests, fleet, start positions, capacity, "
+        "boarding time, max wait, seed) with SUMO's taxi device and dispatcher instead of our operator, "
+        "write the same outputs (+ baseline.json) and audit them. SUMO has no pre-booking: pre-booked "
+        "customers book at their earliest pick-up time. Customers not picked up by t_e + max wait are "
+        "removed from SUMO and count as rejected.",
+    )
+    b.add_argument("config", nargs="?", type=Path, help="scenario YAML (default: configs/demo.yaml)")
+    b.add_argument("--dispatcher", required=True, choices=DISPATCHERS, help="SUMO's dispatch algorithm")
+    b.add_argument(
+        "--output", type=Path, help="output folder (default: <output.dir of the config>_sumo_<dispatcher>)"
+    )
+    b.add_argument(
+        "--set",
+        dest="overrides",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="override a config key by its dotted path, e.g. --set fleet.size=30 (repeatable)",
+    )
+    b.add_argument(
+        "--dispatch-period",
+        type=float,
+        metavar="S",
+        help="seconds between dispatcher calls (default: operator.delta_t, our batch interval)",
+    )
+    b.add_argument(
+        "--dispatch-params",
+        default="",
+        metavar="K:V[,K:V]",
+        help="SUMO --device.taxi.dispatch-algorithm.params, e.g. absLossThreshold:300 for greedyShared",
+    )
+    b.add_argument(
+        "--routing-algorithm",
+        default="dijkstra",
+        choices=("dijkstra", "astar", "CH", "CHWrapper"),
+        help="SUMO's --routing-algorithm for the dispatcher (default dijkstra, SUMO's default; CH is "
+        "~20x faster on Manhattan but routes on edge weights refreshed every --weight-period)",
+    )
+    b.add_argument("--quiet", action="store_true", help="no progress bar")
+    b.add_argument("--no-audit", action="store_true", help="skip the audit of the outputs")
+    b.add_argument(
+        "--strict", action="store_true", help="a broken promise (late pick-up, detour) fails the audit too"
+    )
+    b.set_defaults(func=cmd_baseline)
+
+    c = subparsers.add_parser(
+        "compare",
+        help="side-by-side table and bar chart of run folders",
+        description="Compare finished run folders (prebook-sumo run / baseline): served by kind, wait, "
+        "detour, fleet km, relative saved distance, break-even fare, wall time and audit outcome. "
+        "Prints a Markdown table and writes compare.csv, compare.md and compare.png.",
+    )
+    c.add_argument("run_dirs", nargs="+", type=Path, metavar="RUN_DIR")
+    c.add_argument("--output", type=Path, help="folder for compare.csv/.md/.png (default: compare/)")
+    c.add_argument("--no-audit", action="store_true", help="do not audit each folder (faster)")
+    c.set_defaults(func=cmd_compare)
+
+
+def cmd_baseline(args: argparse.Namespace) -> int:
+    from prebook_sumo.baseline import run_baseline
+    from prebook_sumo.config import load_config
+
+    cfg = load_config(args.config, args.overrides)
+    out = args.output or Path(f"{cfg.output.dir}_sumo_{args.dispatcher}")
+    try:
+        result = run_baseline(
+            cfg,
+            args.dispatcher,
+            out,
+            progress=not args.quiet and cfg.output.progress,
+            dispatch_period=args.dispatch_period,
+            dispatch_params=args.dispatch_params,
+            routing_algorithm=args.routing_algorithm,
+        )
+    except KeyboardInterrupt:
+        print(f"interrupted: partial outputs in {out}", file=sys.stderr)
+        return 130
+    from prebook_sumo.cli.common import report_run
+
+    return report_run(
+        result.output_dir,
+        result.kpis,
+        label=f"SUMO {args.dispatcher}: ",
+        audit=not args.no_audit,
+        strict=bool(getattr(args, "strict", False)),
+    )
+
+
+def cmd_compare(args: argparse.Namespace) -> int:
+    from prebook_sumo.results.compare import to_markdown, write_comparison
+
+    missing = [str(d) for d in args.run_dirs if not Path(d).is_dir()]
+    if missing:
+        raise PrebookSumoError(f"not a folder: {', '.join(missing)}")
+    table, files = write_comparison(args.run_dirs, args.output or Path("compare"), audit=not args.no_audit)
+    print(to_markdown(table))
+    print("written: " + ", ".join(str(p) for p in files.values()))
+    return 0

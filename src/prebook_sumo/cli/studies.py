@@ -1,0 +1,90 @@
+"""``prebook-sumo sweep`` and ``prebook-sumo report``: studies over a grid of scenarios.
+
+Registered by :func:`prebook_sumo.cli.main.build_parser` (``register(subparsers)``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+from typing import Any
+
+
+def register(sub: Any) -> None:
+    sw = sub.add_parser(
+        "sweep",
+        help="run a study: a base scenario x a grid of config values x seeds (resumable)",
+        description="Run every grid point x seed of a study YAML (configs/studies/*.yaml), each in its "
+        "own process; completed runs are skipped, failed runs are reported and do not stop the "
+        "others. Then writes the study table, the figures and report.html.",
+    )
+    sw.add_argument("study", type=Path, help="study YAML, e.g. configs/studies/demo_share.yaml")
+    sw.add_argument("--output", type=Path, help="study folder (default: output: of the study file)")
+    sw.add_argument("--workers", type=int, help="parallel local runs (default: number of cores)")
+    sw.add_argument(
+        "--ray",
+        metavar="ADDRESS",
+        help="run on a Ray cluster instead: auto, ray://host:port, or local (start a local Ray instance)",
+    )
+    sw.add_argument("--quiet", action="store_true", help="no progress bar")
+    sw.add_argument("--dry-run", action="store_true", help="validate every run's config and list the runs")
+    sw.set_defaults(func=_cmd_sweep)
+
+    rp = sub.add_parser("report", help="study table, figures and report.html of a study folder")
+    rp.add_argument("study_dir", type=Path, help="the study's output folder (the one holding runs/)")
+    rp.set_defaults(func=_cmd_report)
+
+
+def _cmd_sweep(args: argparse.Namespace) -> int:
+    import dataclasses
+
+    from prebook_sumo.errors import ConfigError
+    from prebook_sumo.studies.engine import LocalEngine, RayEngine, default_workers
+    from prebook_sumo.studies.report import make_report
+    from prebook_sumo.studies.sweep import is_complete, load_study, plan_runs, sweep
+
+    spec = load_study(args.study)
+    if args.output is not None:
+        spec = dataclasses.replace(spec, output=args.output.resolve())
+    if args.ray is not None and args.workers is not None:
+        raise ConfigError("--workers is for local runs; with --ray the cluster decides (one CPU per run)")
+    if args.dry_run:
+        tasks = plan_runs(spec)
+        for t in tasks:
+            print(f"{'done ' if is_complete(t.run_dir) else 'todo '} {t.run_dir}")
+        print(f"{len(tasks)} runs, every config valid")
+        return 0
+    if args.ray is not None:
+        engine: Any = RayEngine(None if args.ray == "local" else args.ray)
+    else:
+        engine = LocalEngine(args.workers if args.workers is not None else default_workers())
+    try:
+        result = sweep(spec, engine, progress=not args.quiet)
+    except KeyboardInterrupt:
+        print(
+            f"interrupted: completed runs are kept in {spec.output}; run the sweep again to resume",
+            file=sys.stderr,
+        )
+        return 130
+    report = make_report(spec.output)
+    for o in result.failed:
+        print(
+            f"failed: {o.name}: {o.error} (see {spec.output / 'runs' / o.name / 'error.txt'})",
+            file=sys.stderr,
+        )
+    print(
+        f"{report.done} of {report.runs} runs completed ({len(result.failed)} failed); "
+        f"table {spec.output / 'study_table.csv'}; report {report.path}"
+    )
+    return 1 if result.failed else 0
+
+
+def _cmd_report(args: argparse.Namespace) -> int:
+    from prebook_sumo.studies.report import make_report
+
+    report = make_report(args.study_dir)
+    print(
+        f"{report.done} of {report.runs} runs completed; {len(report.figures)} figures; report {report.path}"
+    )
+    return 0

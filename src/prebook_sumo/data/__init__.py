@@ -1,0 +1,1 @@
+"""Input data: request files, NYC TLC trip records, building SUMO nets."""

@@ -1,0 +1,508 @@
+"""Request bundles: which sets of requests one vehicle can serve together, and how best.
+
+Shared by the online Alonso-Mora assignment (vehicle-request bundles, *V2RB*) and the
+offline FBO planner (vehicle-independent request bundles). Three public functions:
+
+* :func:`best_schedule` - the minimum-objective feasible stop order for one set of
+  requests (exact depth-first search).
+* :func:`grow_bundles` - every feasible bundle up to a grade (number of added requests),
+  grown grade by grade and kept *downward closed*, each with its best schedule.
+* :func:`shareable_pairs` - the vehicle-independent shareability graph between requests.
+
+:class:`MemoOracle` memoises oracle answers for one planning batch (the searches ask the
+same legs many times).
+
+Feasibility and objective are those of :func:`prebook_sumo.planning.schedule.evaluate`; every
+schedule returned here has been re-checked by it, and the returned ``Evaluation`` is its
+answer.
+
+**Vehicle-independent bundles** (``vehicle=None``): the schedule is performed by a
+*virtual vehicle* standing at the schedule's first stop (which must be a pick-up) at
+``max(t_e, start_time)`` of that request, see :func:`virtual_vehicle`. Its objective thus
+excludes the approach drive, so bundles of different requests stay comparable.
+
+**Exactness** (why the pruning below loses nothing). The search and the growth rules
+rely on two properties of the oracle: travel times satisfy the triangle inequality
+(true for fastest paths) and do not depend on the departure time (true for a constant
+travel-time factor; with hourly factors a leg crossing a factor change can make the
+bounds slightly optimistic or pessimistic). Under them:
+
+* :func:`best_schedule` is exact: it only prunes partial orders that provably cannot be
+  completed feasibly or cheaper than the best order found (lower bounds: drive directly
+  to each remaining stop).
+* Downward closure (a bundle of grade N is considered only if all its N-1 sub-bundles are
+  feasible) and the pair rule are exact **when no pick-up can wait**, i.e. when every
+  pick-up of the bundle and of the fixed stops has ``t_e`` at or before the vehicle's
+  time: removing a request's stops then makes every remaining stop earlier and every
+  remaining ride shorter. If a pick-up may wait for its ``t_e`` (a pre-booking in the
+  future), removing stops can turn a ride too long (the vehicle arrives early and waits
+  with passengers on board), so for such bundles :func:`grow_bundles` only asks for *one*
+  feasible sub-bundle (it is grown from it), and :func:`shareable_pairs` /
+  ``pair_ok`` are not applied to such pairs by the online assigner. A bundle none of
+  whose sub-bundles is feasible is still missed then (the brute-force tests with pinned
+  future pre-bookings have not met one).
+* Above ``exact_max_stops`` stops a bundle's schedule is the best insertion of the new
+  request into the schedules of its sub-bundles (a heuristic; the DFS would be too slow).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Mapping, Sequence
+
+from prebook_sumo.model import Position, RequestId, ServiceParams, Stop, StopKind, TripSpec, VehicleState
+from prebook_sumo.network.oracle import NetworkOracle, SumoNetwork
+from prebook_sumo.planning.schedule import TIME_EPS, Evaluation, Schedule, evaluate, insertions, stops_for
+
+EXACT_MAX_STOPS = 12
+"""Bundles with more stops than this get the insertion heuristic instead of the exact DFS."""
+
+VIRTUAL_VEHICLE_ID = "<virtual>"
+
+Bundle = frozenset[RequestId]
+BundlePool = dict[Bundle, tuple[Schedule, Evaluation]]
+
+
+def virtual_vehicle(
+    schedule: Schedule, trips: Mapping[RequestId, TripSpec], start_time: float | None = None
+) -> VehicleState:
+    """The vehicle a vehicle-independent schedule is evaluated with: standing at its first
+    stop (a pick-up) at ``max(t_e, start_time)`` of that request."""
+    if not schedule:
+        return VehicleState(VIRTUAL_VEHICLE_ID, Position("", 0.0), start_time or 0.0)
+    first = schedule[0]
+    trip = trips[first.request_id]
+    t0 = trip.earliest_pickup if start_time is None else max(trip.earliest_pickup, start_time)
+    return VehicleState(VIRTUAL_VEHICLE_ID, first.position, t0)
+
+
+# -- oracle memo ------------------------------------------------------------------------
+
+
+class MemoOracle:
+    """An oracle wrapper that memoises answers for one batch of planning.
+
+    The bundle searches ask the same legs thousands of times. ``distance`` has no time
+    argument, so it is always memoised. ``travel_time`` is memoised per hour of departure
+    only for :class:`~prebook_sumo.network.oracle.SumoNetwork`, whose travel times depend on the
+    departure time only through the hourly factor; other oracles are asked every time.
+    """
+
+    def __init__(self, oracle: NetworkOracle) -> None:
+        self.oracle = oracle
+        self._dist: dict[tuple[Position, Position], float] = {}
+        self._time: dict[tuple[Position, Position, int], float] = {}
+        self._hourly = isinstance(oracle, SumoNetwork)
+
+    def distance(self, a: Position, b: Position) -> float:
+        key = (a, b)
+        d = self._dist.get(key)
+        if d is None:
+            d = self._dist[key] = self.oracle.distance(a, b)
+        return d
+
+    def travel_time(self, a: Position, b: Position, t: float = 0.0) -> float:
+        if not self._hourly:
+            return self.oracle.travel_time(a, b, t)
+        key = (a, b, int(t // 3600))
+        x = self._time.get(key)
+        if x is None:
+            x = self._time[key] = self.oracle.travel_time(a, b, t)
+        return x
+
+
+# -- exact best order ------------------------------------------------------------------
+
+
+class _OrderSearch:
+    """Depth-first search over stop orders of one vehicle (the exact core).
+
+    Mirrors :func:`~prebook_sumo.planning.schedule.evaluate`'s timing rules incrementally so a
+    partial order can be cut as soon as it breaks a constraint, or as soon as a lower
+    bound of its cost (distance so far + value of time of every drop-off if driven to
+    directly) reaches the best complete order. The cost compared is the objective
+    without the constant ``-P * |served|``.
+    """
+
+    def __init__(
+        self,
+        vehicle: VehicleState,
+        stops: Sequence[Stop],
+        trips: Mapping[RequestId, TripSpec],
+        oracle: NetworkOracle,
+        params: ServiceParams,
+    ) -> None:
+        self.vehicle = vehicle
+        self.oracle = oracle
+        self.params = params
+        # per stop, flattened for speed: (position, is pick-up, request, t_e, latest pick-up, max ride)
+        self.info = [
+            (
+                s.position,
+                s.kind is StopKind.PICKUP,
+                s.request_id,
+                trips[s.request_id].earliest_pickup,
+                trips[s.request_id].latest_pickup + TIME_EPS,
+                trips[s.request_id].max_ride_time + TIME_EPS,
+            )
+            for s in stops
+        ]
+        self.best_cost = math.inf
+        self.best_order: tuple[int, ...] | None = None
+
+    def run(self, bound: float = math.inf, first: int | None = None) -> None:
+        """Search; only orders cheaper than ``bound`` are kept. ``first``: index of a
+        stop that must come first."""
+        self.best_cost = min(self.best_cost, bound)
+        v, p = self.vehicle, self.params
+        ride_start = {ob.request_id: ob.pickup_time for ob in v.onboard}
+        if len(ride_start) > p.capacity:
+            return
+        remaining = frozenset(range(len(self.info)))
+        if first is not None:
+            arrival = v.time + self.oracle.travel_time(v.position, self.info[first][0], v.time)
+            self._step(first, v.position, 0.0, 0.0, ride_start, remaining - {first}, (), arrival)
+        else:
+            self._expand(v.position, v.time, 0.0, 0.0, ride_start, remaining, ())
+
+    def _step(
+        self,
+        i: int,
+        pos: Position,
+        dist: float,
+        late: float,
+        ride_start: dict[RequestId, float],
+        remaining: frozenset[int],
+        order: tuple[int, ...],
+        arrival: float,
+    ) -> None:
+        """Serve stop ``i`` next, arriving there at ``arrival``."""
+        position, is_pickup, rid, t_e, latest, max_ride = self.info[i]
+        dist += self.oracle.distance(pos, position)
+        if is_pickup:
+            start = arrival if arrival > t_e else t_e
+            if start > latest or len(ride_start) >= self.params.capacity:
+                return
+            ride_start = {**ride_start, rid: start}
+        else:
+            start = arrival
+            if start - ride_start[rid] > max_ride:
+                return
+            ride_start = {k: x for k, x in ride_start.items() if k != rid}
+            late += start - t_e
+        self._expand(
+            position, start + self.params.boarding_time, dist, late, ride_start, remaining, (*order, i)
+        )
+
+    def _expand(
+        self,
+        pos: Position,
+        t: float,
+        dist: float,
+        late: float,
+        ride_start: dict[RequestId, float],
+        remaining: frozenset[int],
+        order: tuple[int, ...],
+    ) -> None:
+        if not remaining:
+            self._complete(pos, t, dist, late, ride_start, order)
+            return
+        tt = self.oracle.travel_time
+        end = self.vehicle.end_constraint
+        if end is not None and t + tt(pos, end.position, t) > end.latest_arrival + TIME_EPS:
+            return
+        children: list[tuple[float, int]] = []
+        late_lb = late
+        info = self.info
+        for j in remaining:
+            position, is_pickup, rid, t_e, latest, max_ride = info[j]
+            arr = t + tt(pos, position, t)
+            if is_pickup:
+                if arr > latest:  # (latest >= t_e) it can only get later
+                    return
+                children.append((arr, j))
+            else:
+                late_lb += arr - t_e
+                started = ride_start.get(rid)
+                if started is not None:
+                    if arr - started > max_ride:
+                        return
+                    children.append((arr, j))
+        p = self.params
+        if p.c_dis_per_m * dist + p.c_vot_per_s * late_lb >= self.best_cost:
+            return
+        children.sort()
+        for arr, j in children:
+            self._step(j, pos, dist, late, ride_start, remaining - {j}, order, arr)
+
+    def _complete(
+        self,
+        pos: Position,
+        t: float,
+        dist: float,
+        late: float,
+        ride_start: dict[RequestId, float],
+        order: tuple[int, ...],
+    ) -> None:
+        if ride_start:
+            return  # a drop-off without its pick-up in the stop set
+        end = self.vehicle.end_constraint
+        if end is not None:
+            if t + self.oracle.travel_time(pos, end.position, t) > end.latest_arrival + TIME_EPS:
+                return
+            dist += self.oracle.distance(pos, end.position)
+        cost = self.params.c_dis_per_m * dist + self.params.c_vot_per_s * late
+        if cost < self.best_cost:
+            self.best_cost = cost
+            self.best_order = order
+
+
+def best_schedule(
+    vehicle: VehicleState | None,
+    fixed: Schedule,
+    add: Sequence[TripSpec],
+    trips: Mapping[RequestId, TripSpec],
+    oracle: NetworkOracle,
+    params: ServiceParams,
+    *,
+    start_time: float | None = None,
+    upper_bound: tuple[Schedule, Evaluation] | None = None,
+) -> tuple[Schedule, Evaluation] | None:
+    """The minimum-objective feasible order of ``fixed``'s stops plus the pick-up and
+    drop-off of every trip in ``add`` (``None`` if no order is feasible). Exact.
+
+    ``fixed`` is a set of stops in any order (e.g. drop-offs of passengers on board and
+    stops of pinned requests); only each pick-up before its drop-off is enforced.
+    ``trips`` must hold the TripSpec of every request named. ``vehicle=None`` plans for a
+    virtual vehicle at the first pick-up (see :func:`virtual_vehicle`; ``fixed`` must then
+    be empty). ``upper_bound``: a known feasible schedule of the same stops (e.g. an
+    insertion); the search only looks for cheaper ones, which speeds it up, and returns it
+    if none is cheaper.
+    """
+    stops = [*fixed, *(s for trip in add for s in stops_for(trip))]
+    missing = {s.request_id for s in stops} - trips.keys()
+    if missing:
+        raise ValueError(f"best_schedule: trips lacks the TripSpec of {sorted(missing)}")
+    fixed_cost = params.penalty * sum(1 for s in stops if s.kind is StopKind.DROPOFF)
+    bound = math.inf if upper_bound is None else upper_bound[1].objective + fixed_cost
+    best: tuple[Schedule, VehicleState] | None = None
+    if vehicle is None:
+        if fixed:
+            raise ValueError("best_schedule: a virtual vehicle (vehicle=None) cannot have fixed stops")
+        for i, stop in enumerate(stops):
+            if stop.kind is not StopKind.PICKUP:
+                continue
+            virt = virtual_vehicle((stop,), trips, start_time)
+            search = _OrderSearch(virt, stops, trips, oracle, params)
+            search.run(bound, first=i)
+            if search.best_order is not None:
+                bound = search.best_cost
+                best = tuple(stops[k] for k in search.best_order), virt
+    else:
+        search = _OrderSearch(vehicle, stops, trips, oracle, params)
+        search.run(bound)
+        if search.best_order is not None:
+            best = tuple(stops[k] for k in search.best_order), vehicle
+    if best is None:
+        if upper_bound is not None:
+            return upper_bound
+        if not stops and vehicle is None:
+            return (), evaluate(virtual_vehicle((), trips, start_time), (), trips, oracle, params)
+        return None
+    schedule, veh = best
+    ev = evaluate(veh, schedule, trips, oracle, params)
+    if not ev.feasible:  # the search mirrors evaluate; a mismatch is a bug
+        raise AssertionError(f"best_schedule found an order evaluate rejects: {ev.reason}")
+    return schedule, ev
+
+
+# -- bundle growth ---------------------------------------------------------------------
+
+
+def _can_wait(
+    vehicle: VehicleState | None, stops: Sequence[Stop], trips: Mapping[RequestId, TripSpec]
+) -> bool:
+    """Whether some pick-up might wait for its ``t_e`` (then downward closure may fail)."""
+    t0 = -math.inf if vehicle is None else vehicle.time
+    return any(s.kind is StopKind.PICKUP and trips[s.request_id].earliest_pickup > t0 for s in stops)
+
+
+def _insert_best(
+    vehicle: VehicleState | None,
+    base: Schedule,
+    trip: TripSpec,
+    trips: Mapping[RequestId, TripSpec],
+    oracle: NetworkOracle,
+    params: ServiceParams,
+    start_time: float | None,
+) -> tuple[Schedule, Evaluation] | None:
+    """Cheapest feasible insertion of ``trip`` into ``base`` (order of ``base`` kept)."""
+    pickup, dropoff = stops_for(trip)
+    best: tuple[Schedule, Evaluation] | None = None
+    for cand in insertions(base, pickup, dropoff):
+        veh = virtual_vehicle(cand, trips, start_time) if vehicle is None else vehicle
+        ev = evaluate(veh, cand, trips, oracle, params)
+        if ev.feasible and (best is None or ev.objective < best[1].objective - 1e-9):
+            best = cand, ev
+    return best
+
+
+def grow_bundles(
+    vehicle: VehicleState | None,
+    fixed: Schedule,
+    candidates: Sequence[TripSpec],
+    trips: Mapping[RequestId, TripSpec],
+    oracle: NetworkOracle,
+    params: ServiceParams,
+    *,
+    max_grade: int,
+    max_bundles: int | None = None,
+    pair_ok: Callable[[RequestId, RequestId], bool] | None = None,
+    start_time: float | None = None,
+    exact_max_stops: int = EXACT_MAX_STOPS,
+    strict_closure: bool | None = None,
+) -> BundlePool:
+    """Every feasible bundle of up to ``max_grade`` candidates with its best schedule.
+
+    A bundle is a frozenset of candidate ids; its schedule serves them plus ``fixed``
+    (see :func:`best_schedule`). The key ``frozenset()`` is the fixed-only bundle (present
+    if feasible; with ``vehicle=None`` it is the empty schedule). Growth, grade by grade:
+
+    * grade 1: each candidate the vehicle can reach before its latest pick-up;
+    * grade N >= 2: ``S | {c}`` for a grade-(N-1) bundle ``S``, only if ``pair_ok(c, x)``
+      for every ``x`` in ``S`` (``None``: all pairs allowed) and - downward closure - every
+      grade-(N-1) subset is a feasible bundle (only the one it grows from if a pick-up may
+      wait, see the module docstring).
+
+    ``max_bundles`` caps the number of bundles (incl. the fixed-only one); growth stops
+    when it is reached, which can lose optimality but keeps the family downward closed.
+    Bundles of more than ``exact_max_stops`` stops get the best insertion of ``c`` into
+    their sub-bundles' schedules (a heuristic) instead of the exact search.
+
+    ``strict_closure``: ``None`` (default) asks for all sub-bundles only where that is
+    exact (no pick-up can wait); ``True`` always (the seed study's rule: faster, but for
+    a virtual vehicle or future pre-bookings it can miss bundles); ``False`` never.
+    Note that with ``vehicle=None`` every later pick-up may wait, so the default is
+    lenient there.
+    """
+    by_id = {t.id: t for t in candidates}
+    if len(by_id) != len(candidates):
+        raise ValueError("grow_bundles: candidates contain a request twice")
+    fixed_ids = {s.request_id for s in fixed}
+    if fixed_ids & by_id.keys():
+        raise ValueError(f"grow_bundles: candidates {sorted(fixed_ids & by_id.keys())} are also fixed stops")
+    cap = math.inf if max_bundles is None else max_bundles
+    pool: BundlePool = {}
+    base = best_schedule(vehicle, fixed, (), trips, oracle, params, start_time=start_time)
+    if base is not None:
+        pool[frozenset()] = base
+    order = {rid: k for k, rid in enumerate(by_id)}
+    fixed_waits = _can_wait(vehicle, fixed, trips)  # then every bundle of this vehicle is lenient
+
+    def add_one(bundle: Bundle, subs: list[Bundle]) -> None:
+        """Find the bundle's schedule: exact DFS if small (measured: seeding the DFS with an
+        insertion incumbent costs more than it saves), else the best insertion of the
+        missing request into any feasible sub-bundle's schedule."""
+        if len(fixed) + 2 * len(bundle) <= exact_max_stops:
+            add = [by_id[r] for r in sorted(bundle, key=order.__getitem__)]
+            result = best_schedule(vehicle, fixed, add, trips, oracle, params, start_time=start_time)
+        else:
+            result = None
+            for sub in subs:
+                if sub not in pool:
+                    continue
+                (new_id,) = bundle - sub
+                ins = _insert_best(vehicle, pool[sub][0], by_id[new_id], trips, oracle, params, start_time)
+                if ins is not None and (result is None or ins[1].objective < result[1].objective):
+                    result = ins
+        if result is not None:
+            pool[bundle] = result
+
+    level: list[Bundle] = []
+    for trip in candidates:
+        if len(pool) >= cap or max_grade < 1:
+            break
+        if vehicle is not None:
+            reach = vehicle.time + oracle.travel_time(vehicle.position, trip.request.origin, vehicle.time)
+            if max(reach, trip.earliest_pickup) > trip.latest_pickup + TIME_EPS:
+                continue
+        single = frozenset((trip.id,))
+        add_one(single, [frozenset()])
+        if single in pool:
+            level.append(single)
+    ids = list(by_id)
+    t0 = -math.inf if vehicle is None else vehicle.time
+    waiting = {r for r, t in by_id.items() if t.earliest_pickup > t0}
+    for _grade in range(2, max_grade + 1):
+        nxt: list[Bundle] = []
+        seen: set[Bundle] = set()
+        for sub in level:
+            sub_waits = fixed_waits or not waiting.isdisjoint(sub)
+            top = max(order[r] for r in sub)
+            for k, c in enumerate(ids):
+                if len(pool) >= cap:
+                    break
+                lenient = (sub_waits or c in waiting) if strict_closure is None else not strict_closure
+                # strict closure grows each bundle once, from the sub-bundle without its last element
+                if c in sub or (k < top and not lenient):
+                    continue
+                bundle = sub | {c}
+                if lenient and bundle in seen:
+                    continue
+                if pair_ok is not None and not all(pair_ok(c, x) for x in sub):
+                    continue
+                if not lenient and not all(bundle - {x} in pool for x in sub):
+                    continue
+                seen.add(bundle)
+                add_one(bundle, [sub, *(bundle - {x} for x in sub)])
+                if bundle in pool:
+                    nxt.append(bundle)
+        if not nxt:
+            break
+        level = nxt
+    return pool
+
+
+# -- shareability ----------------------------------------------------------------------
+
+
+def shareable_pairs(
+    trips: Sequence[TripSpec],
+    oracle: NetworkOracle,
+    params: ServiceParams,
+    *,
+    start_time: float | None = None,
+) -> set[frozenset[RequestId]]:
+    """Pairs of requests one vehicle can serve together, vehicle-independently.
+
+    A pair is shareable if some order of its four stops is feasible for a virtual vehicle
+    starting at the first pick-up at ``max(t_e, start_time)`` (see :func:`virtual_vehicle`).
+    A cheap necessary test (can the second pick-up be reached in time after the first
+    boarding?) filters pairs before the exact check. For a real vehicle arriving later than
+    that start, a pair of requests whose ``t_e`` are both at or before ``start_time`` is
+    feasible only if it is shareable (see the module docstring); for later ``t_e`` this is
+    not guaranteed, so callers should not prune such pairs.
+    """
+    lookup = {t.id: t for t in trips}
+    out: set[frozenset[RequestId]] = set()
+    starts = {
+        t.id: t.earliest_pickup if start_time is None else max(t.earliest_pickup, start_time) for t in trips
+    }
+    for i, a in enumerate(trips):
+        for b in trips[i + 1 :]:
+            if not _pair_reachable(a, b, starts, oracle, params):
+                continue
+            if best_schedule(None, (), (a, b), lookup, oracle, params, start_time=start_time) is not None:
+                out.add(frozenset((a.id, b.id)))
+    return out
+
+
+def _pair_reachable(
+    a: TripSpec, b: TripSpec, starts: Mapping[RequestId, float], oracle: NetworkOracle, params: ServiceParams
+) -> bool:
+    for x, y in ((a, b), (b, a)):
+        t = starts[x.id] + params.boarding_time
+        arr = t + oracle.travel_time(x.request.origin, y.request.origin, t)
+        if max(arr, y.earliest_pickup) <= y.latest_pickup + TIME_EPS:
+            return True
+    return False

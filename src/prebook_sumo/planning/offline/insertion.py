@@ -1,0 +1,203 @@
+"""Insertion (I): the seed study's baseline pre-booking planner.
+
+Requests are taken in order of earliest pick-up time ``t_e``. Each is tried in the
+current whole-day schedule of the ``N_insert^max,v`` vehicles closest to its origin at
+its ``t_e`` by *expected position* (a vehicle with no stop planned before ``t_e``: its
+initial position; otherwise the position of its last stop with arrival at or before
+``t_e``; closeness = travel time from there to the origin departing at ``t_e``). The
+feasible insertion that raises the objective least is kept; none feasible: rejected.
+
+Speed without changing the answer (:func:`fast_best_insertion`): a day schedule has
+dozens of stops and a full re-check of every (pick-up, drop-off) position pair is
+quadratic in positions times linear in checking. Instead
+
+* the state after every prefix of the schedule (position, departure time, who is on
+  board since when) is kept, so a candidate is checked by
+  :func:`~prebook_sumo.planning.schedule.evaluate` on the *suffix* only, from that state —
+  timing and feasibility of the prefix do not change when stops are added after it, and
+  the objective change equals the change of the suffix's objective from that state;
+* positions that cannot be feasible are skipped by sound bounds only: every stop after
+  the new pick-up starts at or after ``t_e + boarding`` (times never decrease along a
+  schedule), so a pick-up position is impossible once a later stop is a pick-up whose
+  latest pick-up is before that, or a passenger on board would ride too long; it is
+  impossible once the vehicle leaves the previous stop after the latest pick-up; a
+  drop-off position is impossible when the stops in between would exceed the capacity
+  or take (each stop at least ``boarding_time``) longer than the allowed ride time.
+
+The bounds need no triangle inequality and no FIFO travel times, so the result equals
+:func:`prebook_sumo.planning.schedule.best_insertion` on the whole schedule (tested).
+"""
+
+from __future__ import annotations
+
+import bisect
+import heapq
+import time
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+
+from prebook_sumo.config import InsertionConfig
+from prebook_sumo.model import (
+    Onboard,
+    Position,
+    RequestId,
+    ServiceParams,
+    StopKind,
+    TripSpec,
+    VehicleState,
+)
+from prebook_sumo.network.oracle import NetworkOracle
+from prebook_sumo.planning.interfaces import OfflineResult
+from prebook_sumo.planning.offline.common import PlanningBug, audit, check_inputs, sort_key
+from prebook_sumo.planning.schedule import TIME_EPS, Insertion, Schedule, evaluate, stops_for
+
+
+@dataclass
+class VehiclePlan:
+    """A vehicle's current schedule with the state after each prefix (a cache)."""
+
+    vehicle: VehicleState
+    stops: Schedule
+    objective: float
+    arrivals: list[float]
+    states: list[VehicleState]  # states[k]: the vehicle after its first k stops
+    loads: list[int]  # loads[k]: passengers on board after the first k stops
+    _suffix_objective: dict[int, float] = field(default_factory=dict)
+
+    @classmethod
+    def build(
+        cls,
+        vehicle: VehicleState,
+        stops: Schedule,
+        trips: Mapping[RequestId, TripSpec],
+        oracle: NetworkOracle,
+        params: ServiceParams,
+    ) -> VehiclePlan:
+        ev = evaluate(vehicle, stops, trips, oracle, params, with_timings=True)
+        if not ev.feasible:
+            raise PlanningBug(f"vehicle {vehicle.id}: schedule became infeasible ({ev.reason})")
+        onboard = {ob.request_id: ob.pickup_time for ob in vehicle.onboard}
+        states = [vehicle]
+        loads = [len(onboard)]
+        for stop, timing in zip(stops, ev.timings, strict=True):
+            if stop.kind is StopKind.PICKUP:
+                onboard[stop.request_id] = timing.service_start
+            else:
+                del onboard[stop.request_id]
+            states.append(
+                VehicleState(
+                    vehicle.id,
+                    stop.position,
+                    timing.departure,
+                    tuple(Onboard(r, p) for r, p in onboard.items()),
+                    vehicle.end_constraint,
+                )
+            )
+            loads.append(len(onboard))
+        return cls(vehicle, stops, ev.objective, [t.arrival for t in ev.timings], states, loads)
+
+    def expected_position(self, t: float) -> Position:
+        """Where the vehicle is expected at ``t``: its last stop arrived at by ``t``."""
+        k = bisect.bisect_right(self.arrivals, t)
+        return self.vehicle.position if k == 0 else self.stops[k - 1].position
+
+    def suffix_objective(
+        self, k: int, trips: Mapping[RequestId, TripSpec], oracle: NetworkOracle, params: ServiceParams
+    ) -> float:
+        if k not in self._suffix_objective:
+            ev = evaluate(self.states[k], self.stops[k:], trips, oracle, params)
+            self._suffix_objective[k] = ev.objective
+        return self._suffix_objective[k]
+
+
+def fast_best_insertion(
+    plan: VehiclePlan,
+    trip: TripSpec,
+    trips: Mapping[RequestId, TripSpec],
+    oracle: NetworkOracle,
+    params: ServiceParams,
+) -> Insertion | None:
+    """The insertion of ``trip`` into ``plan`` that raises the objective least (see the
+    module docstring); ``None`` if none is feasible. ``trips`` must contain ``trip``."""
+    stops, states, loads = plan.stops, plan.states, plan.loads
+    n = len(stops)
+    pickup, dropoff = stops_for(trip)
+    after_pickup = trip.earliest_pickup + params.boarding_time  # lower bound on later starts
+    max_between = params.capacity - 1  # load allowed on the stops between pick-up and drop-off
+    best: tuple[float, int, int, Schedule, object] | None = None
+    min_later_latest = float("inf")  # min latest pick-up of the pick-ups in stops[i:]
+    for i in range(n, -1, -1):
+        if i < n and stops[i].kind is StopKind.PICKUP:
+            min_later_latest = min(min_later_latest, trips[stops[i].request_id].latest_pickup)
+        if min_later_latest + TIME_EPS < after_pickup:
+            break  # the same pick-up lies after every earlier position too
+        state = states[i]
+        if state.time > trip.latest_pickup + TIME_EPS or loads[i] > max_between:
+            continue
+        if any(
+            after_pickup - ob.pickup_time > trips[ob.request_id].max_ride_time + TIME_EPS
+            for ob in state.onboard
+        ):
+            continue
+        base = None
+        for j in range(i, n + 1):
+            if j > i and loads[j] > max_between:
+                break  # stop j-1 would carry one passenger too many
+            if params.boarding_time * (1 + j - i) > trip.max_ride_time + TIME_EPS:
+                break
+            cand = (pickup, *stops[i:j], dropoff, *stops[j:])
+            ev = evaluate(state, cand, trips, oracle, params)
+            if not ev.feasible:
+                continue
+            if base is None:
+                base = plan.suffix_objective(i, trips, oracle, params)
+            delta = ev.objective - base
+            if best is None or (delta, i, j) < best[:3]:
+                best = (delta, i, j, stops[:i] + cand, ev)
+    if best is None:
+        return None
+    delta, _, _, schedule, _ = best
+    full = evaluate(plan.vehicle, schedule, trips, oracle, params)
+    if not full.feasible:
+        raise PlanningBug(f"suffix check accepted an infeasible insertion of {trip.id}: {full.reason}")
+    return Insertion(schedule, full, full.objective - plan.objective)
+
+
+class InsertionPlanner:
+    """Insertion (I) behind the :class:`~prebook_sumo.planning.interfaces.PrebookingPlanner`
+    interface. ``n_insert_max_v`` nearest vehicles (by expected position) are tried."""
+
+    def __init__(self, config: InsertionConfig | None = None) -> None:
+        self.config = config or InsertionConfig()
+
+    def __repr__(self) -> str:
+        return f"InsertionPlanner(n_insert_max_v={self.config.n_insert_max_v})"
+
+    def __call__(
+        self,
+        trips: Sequence[TripSpec],
+        vehicles: Sequence[VehicleState],
+        oracle: NetworkOracle,
+        params: ServiceParams,
+    ) -> OfflineResult:
+        start = time.perf_counter()
+        by_id = check_inputs(trips, vehicles)
+        plans = [VehiclePlan.build(v, (), by_id, oracle, params) for v in vehicles]
+        k = min(self.config.n_insert_max_v, len(plans))
+        for trip in sorted(trips, key=sort_key):
+            origin, t_e = trip.request.origin, trip.earliest_pickup
+            near = heapq.nsmallest(
+                k,
+                range(len(plans)),
+                key=lambda i: (oracle.travel_time(plans[i].expected_position(t_e), origin, t_e), i),
+            )
+            best: tuple[float, int, Insertion] | None = None
+            for i in near:
+                ins = fast_best_insertion(plans[i], trip, by_id, oracle, params)
+                if ins is not None and (best is None or (ins.delta, i) < best[:2]):
+                    best = (ins.delta, i, ins)
+            if best is not None:
+                _, i, ins = best
+                plans[i] = VehiclePlan.build(plans[i].vehicle, ins.schedule, by_id, oracle, params)
+        schedules = {p.vehicle.id: p.stops for p in plans}
+        return audit(schedules, by_id, vehicles, oracle, params, time.perf_counter() - start)

@@ -1,0 +1,341 @@
+"""The assignment ILP of the Alonso-Mora method, solver-agnostic.
+
+One model description, :class:`AssignmentModel` - a set-partitioning problem over
+*columns* (a vehicle, the requests it would serve, an integer cost) - solved by any
+backend of :data:`BACKENDS` (CP-SAT, HiGHS or SCIP). With a binary ``z_c`` per column::
+
+    minimise   sum_c cost_c * z_c
+    subject to sum_{c of v} z_c == 1          for every vehicle v   (one plan each)
+               sum_{c covering r} z_c == 1    for every r in ``must`` (accepted requests)
+               sum_{c covering r} z_c <= 1    for every r in ``may``  (new requests)
+
+Costs are integers (the caller scales; see
+:data:`prebook_sumo.planning.online.alonso_mora.COST_SCALE`) so CP-SAT can take them and every
+backend proves optimality with a zero gap. A rejected new request costs nothing here;
+the ``-P`` per served request inside each column's cost is what makes serving pay.
+
+Every backend honours the time limit and thread count, can warm-start from the model's
+``hint`` (the previous plans; CP-SAT only if asked, see :class:`CpSatBackend`) and, on
+time-out, returns its best solution (logged). If a
+backend finds no solution at all, :func:`solve` falls back to the hint, which is always
+feasible by construction.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from typing import Any, Protocol
+
+import numpy as np
+
+from prebook_sumo.model import RequestId, VehicleId
+
+log = logging.getLogger(__name__)
+
+
+@dataclass(frozen=True, slots=True)
+class Column:
+    """One candidate plan: ``vehicle`` serves ``covers`` (besides its fixed stops) at ``cost``."""
+
+    vehicle: VehicleId
+    covers: frozenset[RequestId]
+    cost: int
+
+
+@dataclass(frozen=True)
+class AssignmentModel:
+    """The ILP's data. ``hint``: one column index per vehicle (in ``vehicles`` order)
+    forming a feasible solution, e.g. every vehicle keeping its current plan."""
+
+    vehicles: tuple[VehicleId, ...]
+    columns: tuple[Column, ...]
+    must: frozenset[RequestId]
+    may: frozenset[RequestId]
+    hint: tuple[int, ...] = ()
+    by_vehicle: Mapping[VehicleId, tuple[int, ...]] = field(init=False, repr=False)
+    by_request: Mapping[RequestId, tuple[int, ...]] = field(init=False, repr=False)
+
+    def __post_init__(self) -> None:
+        per_v: dict[VehicleId, list[int]] = {v: [] for v in self.vehicles}
+        per_r: dict[RequestId, list[int]] = {r: [] for r in sorted(self.must | self.may)}
+        for k, col in enumerate(self.columns):
+            if col.vehicle not in per_v:
+                raise ValueError(f"column {k} names unknown vehicle {col.vehicle!r}")
+            per_v[col.vehicle].append(k)
+            for r in col.covers:
+                if r not in per_r:
+                    raise ValueError(f"column {k} covers {r!r}, which is neither in must nor in may")
+                per_r[r].append(k)
+        if self.must & self.may:
+            raise ValueError(f"requests {sorted(self.must & self.may)} are both in must and may")
+        empty = [v for v, cols in per_v.items() if not cols]
+        if empty:
+            raise ValueError(f"vehicles {empty} have no column; give each at least its current plan")
+        object.__setattr__(self, "by_vehicle", {v: tuple(c) for v, c in per_v.items()})
+        object.__setattr__(self, "by_request", {r: tuple(c) for r, c in per_r.items()})
+        if self.hint and not self.is_feasible(self.hint):
+            raise ValueError("the hint is not a feasible solution of the model")
+
+    def is_feasible(self, chosen: tuple[int, ...]) -> bool:
+        """Whether ``chosen`` (a column index per vehicle) satisfies every constraint."""
+        if len(chosen) != len(self.vehicles):
+            return False
+        if any(self.columns[k].vehicle != v for k, v in zip(chosen, self.vehicles, strict=True)):
+            return False
+        counts: dict[RequestId, int] = {}
+        for k in chosen:
+            for r in self.columns[k].covers:
+                counts[r] = counts.get(r, 0) + 1
+        return all(counts.get(r) == 1 for r in self.must) and all(counts.get(r, 0) <= 1 for r in self.may)
+
+    def cost(self, chosen: tuple[int, ...]) -> int:
+        return sum(self.columns[k].cost for k in chosen)
+
+
+@dataclass(frozen=True)
+class SolverOptions:
+    time_limit: float = 10.0
+    num_workers: int = 2
+
+
+@dataclass(frozen=True)
+class AssignmentSolution:
+    """``chosen``: the column index per vehicle (``vehicles`` order)."""
+
+    chosen: tuple[int, ...]
+    objective: int
+    optimal: bool
+    status: str
+    seconds: float = 0.0
+
+
+class Backend(Protocol):
+    """Solves a model; ``None`` if it found no solution within the limits."""
+
+    def __call__(self, model: AssignmentModel, options: SolverOptions) -> AssignmentSolution | None: ...
+
+
+def _pick(model: AssignmentModel, values: np.ndarray) -> tuple[int, ...]:
+    return tuple(max(model.by_vehicle[v], key=lambda k: values[k]) for v in model.vehicles)
+
+
+# -- CP-SAT ----------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class CpSatBackend:
+    """OR-Tools CP-SAT. ``tuned`` (measured on a 2-core machine, 11k-column batch of the
+    benchmark): the default portfolio with 2 workers often fails to close the gap in 20 s,
+    and presolve probing alone took ~5 s; with probing off and 2+ workers running only the
+    LP-heavy subsolvers (``max_lp``, ``default_lp``), or 1 worker with
+    ``linearization_level=2``, it proves the optimum in ~1 s.
+
+    ``use_hint``: the hint (previous plans, every new request rejected) made the tuned
+    CP-SAT 3-4x slower on the same batch (1.3 s -> 4-5 s), so it is off by default; HiGHS
+    and SCIP are indifferent to it and always get it."""
+
+    tuned: bool = True
+    use_hint: bool = False
+
+    def __call__(self, model: AssignmentModel, options: SolverOptions) -> AssignmentSolution | None:
+        from ortools.sat.python import cp_model
+
+        t0 = time.perf_counter()
+        m = cp_model.CpModel()
+        # variables
+        z = [m.new_bool_var(f"z_{c.vehicle}_{k}") for k, c in enumerate(model.columns)]
+        # constraints
+        for v in model.vehicles:
+            m.add_exactly_one(z[k] for k in model.by_vehicle[v])
+        for r, cols in model.by_request.items():
+            if r in model.must:
+                m.add_exactly_one(z[k] for k in cols)
+            elif len(cols) > 1:
+                m.add_at_most_one(z[k] for k in cols)
+        # objective
+        m.minimize(cp_model.LinearExpr.weighted_sum(z, [c.cost for c in model.columns]))
+        if self.use_hint:
+            hinted = set(model.hint)
+            for k, var in enumerate(z):
+                m.add_hint(var, k in hinted)
+        # solve
+        solver = cp_model.CpSolver()
+        solver.parameters.max_time_in_seconds = options.time_limit
+        solver.parameters.num_workers = options.num_workers
+        if self.tuned:
+            solver.parameters.cp_model_probing_level = 0
+            if options.num_workers >= 2:
+                solver.parameters.subsolvers.extend(["max_lp", "default_lp"])
+            else:
+                solver.parameters.linearization_level = 2
+        status = solver.solve(m)
+        name = solver.status_name(status)
+        if status not in (cp_model.OPTIMAL, cp_model.FEASIBLE):
+            return None
+        values = np.array([solver.boolean_value(var) for var in z], dtype=float)
+        chosen = _pick(model, values)
+        return AssignmentSolution(
+            chosen, model.cost(chosen), status == cp_model.OPTIMAL, f"cpsat:{name}", time.perf_counter() - t0
+        )
+
+
+# -- HiGHS -----------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class HighsBackend:
+    """HiGHS (highspy) branch-and-cut; gap limits set so the integer optimum is proved."""
+
+    def __call__(self, model: AssignmentModel, options: SolverOptions) -> AssignmentSolution | None:
+        import highspy
+
+        t0 = time.perf_counter()
+        h = _quiet_highs(highspy)
+        h.setOptionValue("output_flag", False)
+        h.setOptionValue("time_limit", float(options.time_limit))
+        h.setOptionValue("threads", int(options.num_workers))
+        h.setOptionValue("mip_rel_gap", 0.0)
+        h.setOptionValue("mip_abs_gap", 0.5)  # integer costs: a gap below 1 is optimal
+        n = len(model.columns)
+        # variables: binary columns
+        cost = np.array([c.cost for c in model.columns], dtype=np.float64)
+        h.addCols(
+            n,
+            cost,
+            np.zeros(n),
+            np.ones(n),
+            0,
+            np.array([], np.int32),
+            np.array([], np.int32),
+            np.array([], np.float64),
+        )
+        h.changeColsIntegrality(n, np.arange(n, dtype=np.int32), np.ones(n, dtype=np.uint8))
+        # constraints, row-wise
+        rows: list[tuple[float, float, tuple[int, ...]]] = [
+            (1.0, 1.0, model.by_vehicle[v]) for v in model.vehicles
+        ]
+        for r, cols in model.by_request.items():
+            if r in model.must:
+                rows.append((1.0, 1.0, cols))
+            elif len(cols) > 1:
+                rows.append((-highspy.kHighsInf, 1.0, cols))
+        lower = np.array([lo for lo, _, _ in rows], dtype=np.float64)
+        upper = np.array([hi for _, hi, _ in rows], dtype=np.float64)
+        starts = np.cumsum([0] + [len(c) for _, _, c in rows[:-1]]).astype(np.int32)
+        index = np.array([k for _, _, cols in rows for k in cols], dtype=np.int32)
+        h.addRows(len(rows), lower, upper, len(index), starts, index, np.ones(len(index)))
+        if model.hint:
+            h.setSolution(len(model.hint), np.array(model.hint, dtype=np.int32), np.ones(len(model.hint)))
+        # solve
+        h.run()
+        status = h.getModelStatus()
+        has_solution = h.getInfo().primal_solution_status == highspy.SolutionStatus.kSolutionStatusFeasible
+        if not has_solution:
+            return None
+        values = np.asarray(h.getSolution().col_value)
+        chosen = _pick(model, values)
+        optimal = status == highspy.HighsModelStatus.kOptimal
+        return AssignmentSolution(
+            chosen,
+            model.cost(chosen),
+            optimal,
+            f"highs:{h.modelStatusToString(status)}",
+            time.perf_counter() - t0,
+        )
+
+
+# -- SCIP ------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class ScipBackend:
+    """SCIP through OR-Tools' ``pywraplp`` (bundled with ortools; single-threaded)."""
+
+    def __call__(self, model: AssignmentModel, options: SolverOptions) -> AssignmentSolution | None:
+        from ortools.linear_solver import pywraplp
+
+        t0 = time.perf_counter()
+        s = pywraplp.Solver.CreateSolver("SCIP")
+        if s is None:
+            raise RuntimeError("this OR-Tools build has no SCIP; choose solver cpsat or highs")
+        # variables
+        z = [s.BoolVar(f"z_{c.vehicle}_{k}") for k, c in enumerate(model.columns)]
+        # constraints
+        for v in model.vehicles:
+            s.Add(sum(z[k] for k in model.by_vehicle[v]) == 1)
+        for r, cols in model.by_request.items():
+            if r in model.must:
+                s.Add(sum(z[k] for k in cols) == 1)
+            elif len(cols) > 1:
+                s.Add(sum(z[k] for k in cols) <= 1)
+        # objective
+        s.Minimize(sum(c.cost * z[k] for k, c in enumerate(model.columns)))
+        if model.hint:
+            s.SetHint([z[k] for k in model.hint], [1.0] * len(model.hint))
+        # solve
+        s.SetTimeLimit(max(1, round(options.time_limit * 1000)))
+        s.SetNumThreads(options.num_workers)
+        params = pywraplp.MPSolverParameters()
+        params.SetDoubleParam(params.RELATIVE_MIP_GAP, 0.0)
+        status = s.Solve(params)
+        if status not in (pywraplp.Solver.OPTIMAL, pywraplp.Solver.FEASIBLE):
+            return None
+        values = np.array([var.solution_value() for var in z])
+        chosen = _pick(model, values)
+        name = {pywraplp.Solver.OPTIMAL: "OPTIMAL", pywraplp.Solver.FEASIBLE: "FEASIBLE"}[status]
+        return AssignmentSolution(
+            chosen,
+            model.cost(chosen),
+            status == pywraplp.Solver.OPTIMAL,
+            f"scip:{name}",
+            time.perf_counter() - t0,
+        )
+
+
+BACKENDS: Mapping[str, Backend] = {"cpsat": CpSatBackend(), "highs": HighsBackend(), "scip": ScipBackend()}
+"""The solver registry, keyed by ``operator.alonso_mora.solver`` of the config."""
+
+
+def solve(model: AssignmentModel, backend: Backend, options: SolverOptions) -> AssignmentSolution:
+    """Solve with ``backend``; fall back to the hint if it finds nothing; check the result."""
+    t0 = time.perf_counter()
+    sol = backend(model, options)
+    if sol is None:
+        if not model.hint:
+            raise RuntimeError("the assignment ILP found no solution and the model has no hint")
+        log.warning(
+            "assignment ILP: no solution within %.1f s; keeping the previous plans", options.time_limit
+        )
+        return AssignmentSolution(
+            model.hint, model.cost(model.hint), False, "no-solution:hint", time.perf_counter() - t0
+        )
+    if not model.is_feasible(sol.chosen):
+        raise RuntimeError(f"assignment ILP backend returned an infeasible solution ({sol.status})")
+    if not sol.optimal:
+        log.warning(
+            "assignment ILP: time limit %.1f s reached, using the best solution found (%s)",
+            options.time_limit,
+            sol.status,
+        )
+    return sol
+
+
+def _quiet_highs(highspy: Any) -> Any:
+    """A ``Highs`` instance without the copyright banner its constructor prints to the
+    process's stdout (C level, so ``contextlib.redirect_stdout`` cannot catch it), which
+    would interleave with the CLI's own output."""
+    import os
+    import sys
+
+    sys.stdout.flush()
+    saved = os.dup(1)
+    try:
+        with open(os.devnull, "w") as null:
+            os.dup2(null.fileno(), 1)
+            return highspy.Highs()
+    finally:
+        os.dup2(saved, 1)
+        os.close(saved)

@@ -1,0 +1,1 @@
+"""What a run leaves: output files, KPIs, the audit, comparisons between runs."""

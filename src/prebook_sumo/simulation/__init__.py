@@ -1,0 +1,1 @@
+"""The co-simulation loop: SUMO steps, the fleet, the request ledger."""

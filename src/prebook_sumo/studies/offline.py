@@ -1,0 +1,206 @@
+"""The seed study's offline comparison: FBO over (N_batch^max,s × N_batch^c) and Insertion
+over N_insert^max,v on the same pre-booked request sets.
+
+Output table ``offline_study.csv`` (one row per seed and planner):
+
+====================  =================================================================
+column                meaning
+====================  =================================================================
+seed                  seed of the request set and the initial vehicle positions
+planner               ``FBO(s,c)`` (s = N_batch^max,s, c = N_batch^c) or ``I(v)``
+                      (v = N_insert^max,v)
+n_batch_max_s, ...    the planner's parameters (empty where they do not apply)
+n_requests            pre-bookings in the set; ``n_vehicles`` fleet size
+served                accepted requests; ``served_share`` = served / n_requests
+objective             sum of the schedule objectives [€] (lower is better)
+relative_objective    objective / objective of the reference planner (the first FBO
+                      variant, FBO(10,1) by default) on the same seed; objectives are
+                      negative (reward per served request), so > 1 is *better* than it
+runtime_s             planner wall time [s]; ``relative_runtime`` = / reference's
+windows               FBO: rolling-horizon windows; ``optimal_windows`` of them solved
+                      to proven optimality; ``solver_s`` CP-SAT time (empty for I)
+====================  =================================================================
+
+``offline_study_summary.csv`` holds the mean per planner; ``offline_study.png`` plots mean
+computation time against mean relative objective.
+"""
+
+from __future__ import annotations
+
+import random
+from collections.abc import Sequence
+from pathlib import Path
+
+import pandas as pd
+
+from prebook_sumo.config import FboConfig, InsertionConfig
+from prebook_sumo.data.demand import split_prebooked, synthetic_requests
+from prebook_sumo.model import Position, ServiceParams, TripSpec, VehicleState
+from prebook_sumo.network.oracle import SumoNetwork
+from prebook_sumo.planning.interfaces import PrebookingPlanner
+from prebook_sumo.planning.offline.fbo import FboPlanner
+from prebook_sumo.planning.offline.insertion import InsertionPlanner
+from prebook_sumo.planning.schedule import make_trip
+
+SEED_FBO_GRID = tuple((s, c) for s in (10, 20, 30) for c in (1, 2, 3))
+SEED_INSERTION_GRID = (5, 10, 25, 50)
+
+
+def make_instance(
+    net: SumoNetwork,
+    seed: int,
+    *,
+    n_requests: int,
+    n_vehicles: int,
+    horizon: float,
+    params: ServiceParams,
+    min_direct_distance: float = 400.0,
+) -> tuple[list[TripSpec], list[VehicleState]]:
+    """A seeded pre-booked request set (Poisson over ``[0, horizon)`` at a rate giving
+    ``n_requests`` on average, all pre-booked) and a fleet at random edge midpoints."""
+    rng = random.Random(seed)
+    requests = synthetic_requests(
+        net.edge_ids,
+        net.length,
+        net.distance,
+        start=0.0,
+        end=horizon,
+        rate_per_hour=n_requests / horizon * 3600.0,
+        min_direct_distance=min_direct_distance,
+        rng=rng,
+    )
+    requests = split_prebooked(requests, 1.0, rng)
+    trips = [make_trip(r, net, params) for r in requests]
+    vehicles = []
+    for k in range(n_vehicles):
+        i = rng.randrange(len(net.edge_ids))
+        vehicles.append(VehicleState(f"v{k:03d}", Position(net.edge_ids[i], float(net.length[i]) / 2), 0.0))
+    return trips, vehicles
+
+
+def planner_variants(
+    fbo_grid: Sequence[tuple[int, int]],
+    insertion_grid: Sequence[int],
+    time_limit: float,
+    num_workers: int = 2,
+) -> list[tuple[str, dict[str, int], PrebookingPlanner]]:
+    out: list[tuple[str, dict[str, int], PrebookingPlanner]] = []
+    for s, c in fbo_grid:
+        cfg = FboConfig(n_batch_c=c, n_batch_max_s=s, time_limit=time_limit)
+        out.append(
+            (f"FBO({s},{c})", {"n_batch_max_s": s, "n_batch_c": c}, FboPlanner(cfg, num_workers=num_workers))
+        )
+    for v in insertion_grid:
+        out.append((f"I({v})", {"n_insert_max_v": v}, InsertionPlanner(InsertionConfig(n_insert_max_v=v))))
+    return out
+
+
+def run_study(
+    net: SumoNetwork,
+    *,
+    out_dir: Path,
+    seeds: Sequence[int] = (0, 1, 2),
+    n_requests: int = 500,
+    n_vehicles: int = 20,
+    horizon: float = 3 * 3600.0,
+    fbo_grid: Sequence[tuple[int, int]] = SEED_FBO_GRID,
+    insertion_grid: Sequence[int] = SEED_INSERTION_GRID,
+    time_limit: float = 30.0,
+    params: ServiceParams | None = None,
+    progress: bool = False,
+) -> pd.DataFrame:
+    """Run every planner variant on every seed's request set; write the table and plot
+    (see the module docstring) into ``out_dir`` and return the table."""
+    if not fbo_grid:
+        raise ValueError("the study needs at least one FBO variant: the first is the reference")
+    params = params or ServiceParams()
+    rows = []
+    for seed in seeds:
+        trips, vehicles = make_instance(
+            net, seed, n_requests=n_requests, n_vehicles=n_vehicles, horizon=horizon, params=params
+        )
+        for name, knobs, planner in planner_variants(fbo_grid, insertion_grid, time_limit):
+            result = planner(trips, vehicles, net, params)
+            rows.append(
+                {
+                    "seed": seed,
+                    "planner": name,
+                    **knobs,
+                    "n_requests": len(trips),
+                    "n_vehicles": len(vehicles),
+                    "served": len(result.accepted),
+                    "served_share": len(result.accepted) / max(1, len(trips)),
+                    "objective": result.objective,
+                    "runtime_s": result.runtime,
+                    **_solver_columns(planner),
+                }
+            )
+            if progress:
+                r = rows[-1]
+                print(
+                    f"seed {seed} {name}: served {r['served']}/{r['n_requests']}, "
+                    f"objective {r['objective']:.1f}, {r['runtime_s']:.2f} s",
+                    flush=True,
+                )
+    table = pd.DataFrame(rows)
+    reference = f"FBO({fbo_grid[0][0]},{fbo_grid[0][1]})"
+    ref = table[table["planner"] == reference].set_index("seed")
+    table["relative_objective"] = table["objective"] / table["seed"].map(ref["objective"])
+    table["relative_runtime"] = table["runtime_s"] / table["seed"].map(ref["runtime_s"])
+    out_dir.mkdir(parents=True, exist_ok=True)
+    table.to_csv(out_dir / "offline_study.csv", index=False)
+    summary = summarize(table)
+    summary.to_csv(out_dir / "offline_study_summary.csv", index=False)
+    plot(summary, out_dir / "offline_study.png", reference)
+    return table
+
+
+def _solver_columns(planner: PrebookingPlanner) -> dict[str, float]:
+    """FBO only: windows solved, how many to proved optimality, total solver time."""
+    if not isinstance(planner, FboPlanner):
+        return {}
+    stats = planner.last_stats
+    return {
+        "windows": len(stats),
+        "optimal_windows": sum(s.status == "OPTIMAL" for s in stats),
+        "solver_s": sum(s.solve_seconds for s in stats),
+    }
+
+
+def summarize(table: pd.DataFrame) -> pd.DataFrame:
+    """Mean over seeds per planner, in the order the planners first appear."""
+    cols = ["served_share", "objective", "relative_objective", "runtime_s", "relative_runtime"]
+    cols += [c for c in ("windows", "optimal_windows", "solver_s") if c in table]
+    summary = table.groupby("planner", sort=False)[cols].mean().reset_index()
+    return summary
+
+
+def plot(summary: pd.DataFrame, path: Path, reference: str) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    for _, row in summary.iterrows():
+        is_fbo = str(row["planner"]).startswith("FBO")
+        ax.scatter(
+            row["runtime_s"],
+            row["relative_objective"],
+            marker="o" if is_fbo else "s",
+            color="tab:blue" if is_fbo else "tab:orange",
+        )
+        ax.annotate(
+            row["planner"],
+            (row["runtime_s"], row["relative_objective"]),
+            fontsize=7,
+            xytext=(3, 3),
+            textcoords="offset points",
+        )
+    ax.set_xscale("log")
+    ax.set_xlabel("computation time [s] (mean over seeds)")
+    ax.set_ylabel(f"objective relative to {reference} (> 1: better)")
+    ax.grid(True, alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
