@@ -1,0 +1,47 @@
+"""Behaviour is pinned: the demo run's outputs equal a golden copy made before the refactoring
+of the loop and the speed work (issues 12 and 13).
+
+``tests/golden/<case>/`` holds ``requests.csv``, ``vehicle_stops.csv`` and ``kpis.json`` of the
+run as it was on commit fe9b3ea. The two tables must be byte-identical; ``kpis.json`` must be
+identical except for its wall-clock times. Regenerate a golden copy only for a change that is
+meant to change decisions, and say so in the commit.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from prebook_sumo.config import load_config
+from prebook_sumo.simulation.loop import run
+
+from conftest import DEMO_CONFIG, ROOT
+
+pytestmark = pytest.mark.sumo
+
+GOLDEN = ROOT / "tests" / "golden"
+CASES = {
+    "demo": [],
+    "demo_pb25": ["demand.prebooking_share=0.25"],
+}
+
+
+def _kpis_without_wall_times(path: Path) -> dict:
+    kpis = json.loads(path.read_text())
+    kpis.pop("wall_seconds", None)
+    return kpis
+
+
+@pytest.mark.parametrize("case", sorted(CASES))
+def test_demo_outputs_equal_golden_copy(tmp_path: Path, case: str):
+    """The demo run writes the same requests, stops and KPIs as the golden copy."""
+    cfg = load_config(DEMO_CONFIG, ["output.progress=false", *CASES[case]])
+    run(cfg, tmp_path / case, progress=False)
+    golden = GOLDEN / case
+    for name in ("requests.csv", "vehicle_stops.csv"):
+        assert (tmp_path / case / name).read_bytes() == (golden / name).read_bytes(), name
+    assert _kpis_without_wall_times(tmp_path / case / "kpis.json") == _kpis_without_wall_times(
+        golden / "kpis.json"
+    )
