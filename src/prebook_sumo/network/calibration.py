@@ -27,6 +27,7 @@ import numpy as np
 
 from prebook_sumo.model import Position
 from prebook_sumo.network.oracle import SumoNetwork
+from prebook_sumo.sumo.probe import ProbeTrip, probe_travel_times
 
 log = logging.getLogger(__name__)
 
@@ -103,8 +104,6 @@ def calibrate(network: SumoNetwork, *, seed: int = 7, cache: bool = True) -> Spe
                 )
         except (ValueError, KeyError):
             pass
-    from prebook_sumo.sumo.probe import ProbeTrip, probe_travel_times
-
     rng = random.Random(seed)
     trips, free = [], []
     while len(trips) < N_TRIPS:

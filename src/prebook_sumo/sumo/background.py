@@ -35,6 +35,7 @@ from pathlib import Path
 from prebook_sumo.config import Config
 from prebook_sumo.data.demand import read_requests
 from prebook_sumo.errors import DemandError
+from prebook_sumo.model import Request
 
 log = logging.getLogger(__name__)
 
@@ -54,24 +55,42 @@ class BackgroundDemand:
     source: Path
 
 
-def prepare_background(
-    cfg: Config,
-    edge_lengths: dict[str, float],
-    output_dir: Path,
-    *,
-    reserved_ids: frozenset[str] = frozenset(),
-) -> BackgroundDemand | None:
-    """The background route file of a run (written into ``output_dir`` for a CSV
-    source), or None without background traffic. ``reserved_ids`` (the fleet's vehicle
-    ids) must not occur in a SUMO file: SUMO would refuse the fleet, or mix the two up."""
+@dataclass(frozen=True)
+class BackgroundTrips:
+    """The background traffic of a scenario, read and checked but not yet written.
+
+    ``cars`` holds the cars of a request CSV inside the window, sorted by departure; a SUMO
+    route file (``source`` ending in ``.xml``) is passed through as it is (``cars`` empty).
+    """
+
+    source: Path
+    cars: tuple[Request, ...]
+    inside: int
+    outside: int
+    scale: float
+    begin: float
+    until: float
+
+    @property
+    def is_route_file(self) -> bool:
+        return self.source.suffix.lower() == ".xml"
+
+
+def load_background(
+    cfg: Config, edge_lengths: dict[str, float], *, reserved_ids: frozenset[str] = frozenset()
+) -> BackgroundTrips | None:
+    """The background traffic of ``cfg`` (None without it), read and checked. ``reserved_ids``
+    (the fleet's vehicle ids) must not occur in a SUMO file: SUMO would refuse the fleet, or
+    mix the two up."""
     src = cfg.background.file
     if src is None:
         return None
     begin = cfg.simulation.start
     until = cfg.simulation.end + cfg.simulation.drain
+    scale = cfg.background.scale
     if src.suffix.lower() == ".xml":
         inside, outside = _count_xml(src, begin, until, reserved_ids)
-        return BackgroundDemand(src, inside, outside, cfg.background.scale, src)
+        return BackgroundTrips(src, (), inside, outside, scale, begin, until)
     try:
         trips = read_requests(src, edge_lengths=edge_lengths)
     except DemandError as exc:
@@ -80,17 +99,27 @@ def prepare_background(
         (r for r in trips if begin <= r.earliest_pickup < until), key=lambda r: (r.earliest_pickup, r.id)
     )
     outside = len(trips) - len(keep)
+    if outside:
+        log.info("background: %d of %d trips depart outside the simulated window", outside, len(trips))
+    return BackgroundTrips(src, tuple(keep), len(keep), outside, scale, begin, until)
+
+
+def write_background(bg: BackgroundTrips, output_dir: Path) -> BackgroundDemand:
+    """The route file SUMO loads: the source itself, or (for a request CSV) a trip file
+    written into ``output_dir``."""
+    if bg.is_route_file:
+        return BackgroundDemand(bg.source, bg.inside, bg.outside, bg.scale, bg.source)
     output_dir.mkdir(parents=True, exist_ok=True)
     path = output_dir / ROUTE_FILE
     with path.open("w") as fh:
         fh.write(
-            f"<!-- background traffic: {len(keep)} trips of {src} "
-            f"({outside} outside [{begin:g}, {until:g}) s not written) -->\n<routes>\n"
+            f"<!-- background traffic: {len(bg.cars)} trips of {bg.source} "
+            f"({bg.outside} outside [{bg.begin:g}, {bg.until:g}) s not written) -->\n<routes>\n"
             f'  <vType id="{BACKGROUND_VTYPE}" vClass="passenger">\n'
             '    <param key="has.rerouting.device" value="true"/>\n'
             "  </vType>\n"
         )
-        for r in keep:
+        for r in bg.cars:
             fh.write(
                 f'  <trip id="{ID_PREFIX}{_xml_attr(r.id)}" type="{BACKGROUND_VTYPE}" '
                 f'depart="{r.earliest_pickup:.2f}" from="{_xml_attr(r.origin.edge)}" '
@@ -98,9 +127,19 @@ def prepare_background(
                 f'arrivalPos="{r.destination.offset:.2f}" departLane="best" departSpeed="max"/>\n'
             )
         fh.write("</routes>\n")
-    if outside:
-        log.info("background: %d of %d trips depart outside the simulated window", outside, len(trips))
-    return BackgroundDemand(path, len(keep), outside, cfg.background.scale, src)
+    return BackgroundDemand(path, bg.inside, bg.outside, bg.scale, bg.source)
+
+
+def prepare_background(
+    cfg: Config,
+    edge_lengths: dict[str, float],
+    output_dir: Path,
+    *,
+    reserved_ids: frozenset[str] = frozenset(),
+) -> BackgroundDemand | None:
+    """:func:`load_background` then :func:`write_background`, in one call."""
+    bg = load_background(cfg, edge_lengths, reserved_ids=reserved_ids)
+    return None if bg is None else write_background(bg, output_dir)
 
 
 def _count_xml(path: Path, begin: float, until: float, reserved: frozenset[str]) -> tuple[int, int]:
