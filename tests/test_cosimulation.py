@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import itertools
+import json
 import random
 import subprocess
 import sys
@@ -86,20 +87,21 @@ def test_interrupted_run_leaves_partial_outputs(tmp_path: Path, monkeypatch):
     """Stopping a run (Ctrl-C) still writes usable, auditable outputs."""
     cfg = load_config(DEMO_CONFIG, ["simulation.end=1800", "operator.online=insertion"])
     sim = CoSimulation(cfg, tmp_path, progress=False)
-    real_batch = sim._batch
+    real_answer = sim._answer
     calls = {"n": 0}
 
-    def batch(t, new):
+    def answer(t, new):
         calls["n"] += 1
         if calls["n"] == 12:
             raise KeyboardInterrupt
-        real_batch(t, new)
+        real_answer(t, new)
 
-    monkeypatch.setattr(sim, "_batch", batch)
+    monkeypatch.setattr(sim, "_answer", answer)
     with pytest.raises(KeyboardInterrupt):
         sim.run()
     kpis = (tmp_path / "kpis.json").read_text()
     assert '"interrupted": true' in kpis
+    assert json.loads(kpis)["stopped"]["reason"] == "interrupted"
     assert audit_run(tmp_path).ok
 
 

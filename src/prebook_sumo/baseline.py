@@ -1,7 +1,8 @@
 """Peer baseline: the same scenario served by SUMO's built-in taxi dispatchers.
 
-The scenario is built exactly as in :mod:`prebook_sumo.simulation.loop` (same net, seed,
-requests, fleet size, seeded initial positions, capacity, boarding time, max wait), but
+The scenario is the one our co-simulation runs (:class:`prebook_sumo.scenario.Scenario`:
+same net, requests, fleet ids and seeded start positions; same capacity, boarding time and
+max wait), but
 SUMO's taxi device plans the fleet (``greedy``, ``greedyClosest``, ``greedyShared`` or
 ``routeExtension``, called every ``operator.delta_t`` unless ``dispatch_period`` is
 given). The outputs are those of our runs (``requests.csv``, ``vehicle_stops.csv``,
@@ -43,19 +44,21 @@ import heapq
 import json
 import logging
 import math
-import random
 import time
 from dataclasses import dataclass, field
 from importlib import metadata
 from pathlib import Path
 from typing import Any
 
+from tqdm import tqdm
+
 from prebook_sumo.config import Config
 from prebook_sumo.errors import ConfigError
-from prebook_sumo.model import RequestId, RequestKind, TripSpec, VehicleId
-from prebook_sumo.planning.schedule import make_trip
-from prebook_sumo.results.writers import RequestRecord, RunOutputs, StopRecord
-from prebook_sumo.simulation.loop import RunResult, build_network, initial_positions, load_requests
+from prebook_sumo.model import RequestId, RequestKind, RequestStatus, StopEvent, TripSpec, VehicleId
+from prebook_sumo.results.writers import RunFiles, RunStats
+from prebook_sumo.scenario import Scenario
+from prebook_sumo.simulation.ledger import Ledger
+from prebook_sumo.simulation.loop import RunResult
 from prebook_sumo.sumo.taxi import DISPATCHERS, ROUTING_ALGORITHMS, Customer, TaxiSession, TaxiSetup
 
 log = logging.getLogger(__name__)
@@ -81,7 +84,7 @@ class BaselineRun:
 
     def __init__(
         self,
-        cfg: Config,
+        cfg: Config | Scenario,
         dispatcher: str,
         output_dir: Path | None = None,
         *,
@@ -90,6 +93,9 @@ class BaselineRun:
         dispatch_params: str = "",
         routing_algorithm: str = "dijkstra",
     ) -> None:
+        scenario = cfg if isinstance(cfg, Scenario) else None
+        cfg = scenario.cfg if scenario is not None else cfg
+        assert isinstance(cfg, Config)
         if dispatcher not in DISPATCHERS:
             raise ConfigError(
                 f"--dispatcher {dispatcher!r} is unknown; choose one of {', '.join(DISPATCHERS)}"
@@ -118,16 +124,13 @@ class BaselineRun:
         self.output_dir = Path(output_dir or cfg.output.dir)
         self.progress = cfg.output.progress if progress is None else progress
         self.params = cfg.service_params
-        self.network = build_network(cfg)
-        # the same random sequence as CoSimulation: requests first, then start positions
-        rng = random.Random(cfg.simulation.seed)
-        requests = load_requests(cfg, self.network, rng)
-        self.trips: dict[RequestId, TripSpec] = {
-            r.id: make_trip(r, self.network, self.params) for r in requests
-        }
-        self.records = {rid: RequestRecord.of(trip, self.params) for rid, trip in self.trips.items()}
-        self.start_positions = initial_positions(self.network, cfg.fleet.size, rng)
-        self.vehicle_ids: list[VehicleId] = [f"v{k:03d}" for k in range(cfg.fleet.size)]
+        self.scenario = scenario if scenario is not None else Scenario.from_config(cfg)
+        self.network = self.scenario.network
+        self.trips: dict[RequestId, TripSpec] = dict(self.scenario.trips)
+        self.ledger = Ledger(self.trips.values())
+        self.start_positions = self.scenario.start_positions
+        self.vehicle_ids: list[VehicleId] = list(self.scenario.fleet_ids)
+        self.stops: list[StopEvent] = []
         self.sumo_seconds = 0.0
         self.teleports = 0
         self.removed_while_assigned = 0
@@ -141,7 +144,8 @@ class BaselineRun:
     def run(self) -> RunResult:
         cfg, sim = self.cfg, self.cfg.simulation
         wall0 = time.perf_counter()
-        outputs = RunOutputs(self.output_dir, cfg, self.params)
+        outputs = RunFiles(self.output_dir, cfg, self.params)
+        self.ledger = Ledger(self.trips.values(), sink=outputs.add_request_event)
         self._write_note()
         session = TaxiSession(
             cfg.network.net_file,
@@ -179,8 +183,6 @@ class BaselineRun:
             for vid, p in zip(self.vehicle_ids, self.start_positions, strict=True):
                 session.add_taxi(vid, p.edge, p.offset)
             if self.progress:
-                from tqdm import tqdm
-
                 bar = tqdm(total=sim.end + sim.drain - sim.start, unit="sim s", mininterval=1.0)
             horizon = sim.end + sim.drain
             last_hour = int(sim.start // 3600)
@@ -222,7 +224,7 @@ class BaselineRun:
                 while cursor < len(appear) and appear[cursor][0] <= t:
                     waiting.add(appear[cursor][1])
                     cursor += 1
-                waiting = {rid for rid in waiting if self.records[rid].status == "pending"}
+                waiting = {rid for rid in waiting if self.ledger.status(rid) is RequestStatus.PENDING}
                 if waiting - assigned_at.keys():
                     for pid in session.assigned_customers():
                         assigned_at.setdefault(pid, t)
@@ -272,18 +274,21 @@ class BaselineRun:
                 "%d customers were removed at their deadline while assigned to a taxi",
                 self.removed_while_assigned,
             )
-        kpis = outputs.write(
-            records=self.records,
+        kpis, requests, stops = outputs.write(
+            records=list(self.ledger),
+            stops=self.stops,
             odometers=odometers,
-            wall_seconds=wall,
-            sumo_seconds=self.sumo_seconds,
-            operator_seconds=math.nan,  # SUMO's dispatcher runs inside the SUMO step
-            batches=int((t - sim.start) // self.dispatch_period),
-            teleports=self.teleports,
-            repositionings=0,
-            push_errors=0,
-            interrupted=interrupted,
-            network=self.network,
+            stats=RunStats(
+                wall_seconds=wall,
+                sumo_seconds=self.sumo_seconds,
+                operator_seconds=math.nan,  # SUMO's dispatcher runs inside the SUMO step
+                batches=int((t - sim.start) // self.dispatch_period),
+                teleports=self.teleports,
+                repositionings=0,
+                suboptimal_batches=0,
+                push_errors=0,
+                interrupted=interrupted,
+            ),
         )
         self._write_note(
             removed_while_assigned=self.removed_while_assigned,
@@ -292,7 +297,7 @@ class BaselineRun:
         )
         if interrupted:
             raise KeyboardInterrupt
-        return RunResult(self.output_dir, kpis)
+        return RunResult(self.output_dir, kpis, requests, stops)
 
     # -- per step ----------------------------------------------------------------------
     def _track_passengers(
@@ -315,40 +320,36 @@ class BaselineRun:
             stop = open_stops[vid] = _OpenStop(edge, pos, t, session.odometer(vid))
         log.debug("t=%s %s passengers %s -> %s", t, vid, sorted(before), sorted(now))
         for pid in sorted(now - before):
-            rec = self.records.get(pid)
-            if rec is None:
+            if pid not in self.ledger:
                 continue
-            rec.accept(min(assigned_at.get(pid, t), t))
-            rec.pick_up(vid, arrival=stop.arrival, pickup_time=t)
+            self.ledger.accept(pid, min(assigned_at.get(pid, t), t))
+            self.ledger.pick_up(pid, vid, arrival=stop.arrival, pickup_time=t)
             stop.boarded.append(pid)
         for pid in sorted(before - now):
-            rec = self.records.get(pid)
-            if rec is None:
+            if pid not in self.ledger:
                 continue
-            rec.drop_off(dropoff_time=stop.arrival)
+            self.ledger.drop_off(pid, stop.arrival)
             stop.alighted.append(pid)
         onboard[vid] = now
 
-    def _log_stop(self, outputs: RunOutputs, vid: VehicleId, stop: _OpenStop, t: float, occ: int) -> None:
+    def _log_stop(self, outputs: RunFiles, vid: VehicleId, stop: _OpenStop, t: float, occ: int) -> None:
         if not stop.boarded and not stop.alighted:
             return  # an idle stop, or a pick-up whose customer was removed at the deadline
-        kind = "+".join(k for k, ids in (("pickup", stop.boarded), ("dropoff", stop.alighted)) if ids)
-        outputs.add_stop(
-            StopRecord(
-                vehicle=vid,
-                edge=stop.edge,
-                offset=stop.offset,
-                arrival=stop.arrival,
-                departure=t,
-                kind=kind,
-                boarded=tuple(stop.boarded),
-                alighted=tuple(stop.alighted),
-                occupancy_after=occ,
-                odometer=stop.odometer,
-                plan_time=math.nan,
-                planned_arrival=math.nan,
-            )
+        event = StopEvent(
+            vehicle=vid,
+            edge=stop.edge,
+            offset=stop.offset,
+            arrival=stop.arrival,
+            departure=t,
+            boarded=tuple(stop.boarded),
+            alighted=tuple(stop.alighted),
+            occupancy_after=occ,
+            odometer=stop.odometer,
+            plan_time=math.nan,
+            planned_arrival=math.nan,
         )
+        self.stops.append(event)
+        outputs.add_stop(event)
 
     def _enforce_deadlines(
         self,
@@ -362,12 +363,11 @@ class BaselineRun:
         step = self.cfg.simulation.step_length
         while deadlines and deadlines[0][0] < t + step:  # boarding next step would be late
             deadline, rid = heapq.heappop(deadlines)
-            rec = self.records[rid]
-            if rec.status != "pending":
+            if self.ledger.status(rid) is not RequestStatus.PENDING:
                 continue  # boarded in time
             session.remove_customer(rid)
             log.debug("t=%s removed %s at its deadline (assigned: %s)", t, rid, rid in assigned_at)
-            rec.reject(deadline)
+            self.ledger.reject(rid, deadline)
             removed = True
             if rid in assigned_at:
                 self.removed_while_assigned += 1
@@ -412,12 +412,11 @@ class BaselineRun:
             session.set_speed_factor(vid, self._speed_factor(t))
 
     def _open_customers(self) -> bool:
-        return any(r.status in ("pending", "onboard") for r in self.records.values())
+        # no customer is "accepted" here: SUMO's answer is the pick-up itself
+        return self.ledger.has_open()
 
     def _counts(self) -> dict[str, int]:
-        served = sum(r.status == "served" for r in self.records.values())
-        rejected = sum(r.status == "rejected" for r in self.records.values())
-        return {"served": served, "rejected": rejected}
+        return self.ledger.counts()
 
     def _write_note(self, **extra: Any) -> None:
         kinds = {k.value: sum(t.request.kind is k for t in self.trips.values()) for k in RequestKind}
@@ -449,7 +448,7 @@ def _sumo_version() -> str:
 
 
 def run_baseline(
-    cfg: Config,
+    cfg: Config | Scenario,
     dispatcher: str,
     output_dir: Path | None = None,
     *,

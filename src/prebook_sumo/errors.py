@@ -26,3 +26,17 @@ class DemandError(PrebookSumoError):
 
 class SimulationError(PrebookSumoError):
     """SUMO could not be started or driven."""
+
+
+class RunStopped(SimulationError):
+    """A run stopped before its end (SUMO error, planner exception, full disk).
+
+    Its outputs so far are on disk (``kpis.json`` says why in ``"stopped"``); ``result``
+    holds them in memory if they could be written. ``exit_code``: 2 when the cause is the
+    user's input (SUMO refused a file), 1 otherwise.
+    """
+
+    def __init__(self, message: str, *, result: object = None, exit_code: int = 1) -> None:
+        super().__init__(message)
+        self.result = result
+        self.exit_code = exit_code

@@ -151,3 +151,110 @@ class ServiceParams:
     @property
     def c_vot_per_s(self) -> float:
         return self.c_vot_per_h / 3600.0
+
+
+class RequestStatus(StrEnum):
+    """Where a request stands. Moves only forward: pending → accepted → onboard → served,
+    or pending → rejected (see :mod:`prebook_sumo.simulation.ledger`)."""
+
+    PENDING = "pending"
+    ACCEPTED = "accepted"
+    REJECTED = "rejected"
+    ONBOARD = "onboard"
+    SERVED = "served"
+
+    @property
+    def is_open(self) -> bool:
+        """The operator still owes this customer something."""
+        return self in (RequestStatus.PENDING, RequestStatus.ACCEPTED, RequestStatus.ONBOARD)
+
+    @property
+    def outcome(self) -> str:
+        """The ``status`` column of ``requests.csv``: served | rejected | unfinished."""
+        if self in (RequestStatus.SERVED, RequestStatus.REJECTED):
+            return self.value
+        return "unfinished"
+
+
+class VehiclePhase(StrEnum):
+    """What a fleet vehicle is doing (see :mod:`prebook_sumo.simulation.fleet`).
+
+    * ``DRIVING``: released from its last stop (or just inserted), driving to the stop SUMO
+      was given; its plan can change at the first point it can still brake for.
+    * ``SERVING``: boarding/alighting at a stop until ``service_end``; the service is locked,
+      a new plan applies when it ends; the stop is logged when it ends.
+    * ``EARLY``: parked at a (pre-booked) pick-up more than Δt before its earliest pick-up;
+      open to new plans until Δt before it, then it serves the stop it waited at.
+    * ``HOLDING``: parked with nothing to serve (at its start, a repositioning target or a
+      stop that is no longer planned); a new plan applies at once.
+    * ``IDLE``: parked where its last service ended, nothing left to do; a new plan applies
+      at once (but repositioning leaves it where it is).
+    """
+
+    DRIVING = "driving"
+    SERVING = "serving"
+    EARLY = "early"
+    HOLDING = "holding"
+    IDLE = "idle"
+
+    @property
+    def at_stop(self) -> bool:
+        return self is not VehiclePhase.DRIVING
+
+    @property
+    def parked(self) -> bool:
+        """At a stop without a service in progress: plans apply at once."""
+        return self in (VehiclePhase.EARLY, VehiclePhase.HOLDING)
+
+
+@dataclass(frozen=True, slots=True)
+class RequestEvent:
+    """One change of a request's state, at SUMO time ``time``.
+
+    ``vehicle``: the vehicle planned for (``assigned``) or carrying (``onboard``,
+    ``served``) the customer. ``pickup_arrival``: when that vehicle reached the pick-up
+    (``onboard`` only; boarding may start later, at the earliest pick-up).
+    """
+
+    time: float
+    request_id: RequestId
+    status: RequestStatus | None  # None: the planned vehicle changed, not the status
+    vehicle: VehicleId = ""
+    pickup_arrival: float = float("nan")
+
+
+@dataclass(frozen=True, slots=True)
+class StopEvent:
+    """A stop SUMO really performed: arrival, service, and who boarded / alighted."""
+
+    vehicle: VehicleId
+    edge: EdgeId
+    offset: float
+    arrival: float
+    departure: float
+    boarded: tuple[RequestId, ...]
+    alighted: tuple[RequestId, ...]
+    occupancy_after: int
+    odometer: float
+    plan_time: float  # when the plan that predicted this arrival was made (nan: none)
+    planned_arrival: float
+
+    @property
+    def kind(self) -> str:
+        """``pickup``, ``dropoff`` or ``pickup+dropoff`` (the ``kind`` column of the stop log)."""
+        kinds = (StopKind.PICKUP, bool(self.boarded)), (StopKind.DROPOFF, bool(self.alighted))
+        return "+".join(k.value for k, present in kinds if present)
+
+
+@dataclass(frozen=True, slots=True)
+class RequestRecord:
+    """What happened to one request so far (a snapshot; the ledger replaces it on every
+    change). Times are SUMO's; nan: not (yet) happened."""
+
+    trip: TripSpec
+    status: RequestStatus = RequestStatus.PENDING
+    vehicle: VehicleId = ""  # planned (accepted) or carrying (onboard, served) vehicle
+    answer_time: float = float("nan")
+    pickup_arrival: float = float("nan")
+    pickup_time: float = float("nan")
+    dropoff_time: float = float("nan")

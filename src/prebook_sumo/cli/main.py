@@ -19,7 +19,7 @@ from pathlib import Path
 from prebook_sumo import __version__
 from prebook_sumo.cli import baseline, data, studies
 from prebook_sumo.cli.common import report_run
-from prebook_sumo.errors import PrebookSumoError
+from prebook_sumo.errors import PrebookSumoError, RunStopped
 
 log = logging.getLogger("prebook_sumo")
 
@@ -77,7 +77,8 @@ def _cmd_run(args: argparse.Namespace) -> int:
     try:
         result = run(cfg, out, progress=not args.quiet and cfg.output.progress, gui=args.gui)
     except KeyboardInterrupt:
-        print(f"interrupted: partial outputs in {out}", file=sys.stderr)
+        done = (Path(out) / "kpis.json").is_file()
+        print(f"interrupted: partial outputs in {out}" if done else "interrupted", file=sys.stderr)
         return 130
     return report_run(result.output_dir, result.kpis, label="", audit=not args.no_audit, strict=args.strict)
 
@@ -114,7 +115,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         return int(args.func(args))
     except PrebookSumoError as exc:
         print(f"error: {exc}", file=sys.stderr)
-        return 2
+        return exc.exit_code if isinstance(exc, RunStopped) else 2
     except BrokenPipeError:  # output piped into `head` and the like: not an error
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return 0

@@ -3,9 +3,12 @@
 Files in a run folder (columns documented in the README):
 
 * ``requests.csv`` — one row per request, final ``status`` ∈ served | rejected | unfinished;
-* ``vehicle_stops.csv`` — every stop SUMO really performed (written as it happens, so an
-  interrupted run keeps it);
-* ``kpis.json`` — :func:`prebook_sumo.results.kpi.compute_kpis` over the two tables;
+* ``request_log.csv`` — every change of a request's state (time, id, status, vehicle,
+  pick-up arrival), appended as it happens;
+* ``vehicle_stops.csv`` — every stop SUMO really performed (appended as it happens);
+* ``kpis.json`` — :func:`prebook_sumo.results.kpi.compute_kpis` over the two tables, from
+  the run's event log in memory (nothing is read back); a run that did not end normally
+  says why and when in ``"stopped": {"reason": ..., "time": ...}``;
 * ``config.resolved.yaml`` — the config with every default filled in;
 * ``tripinfo.xml``, ``edgedata.xml``, ``sumo.log`` — SUMO's own outputs.
 """
@@ -14,16 +17,21 @@ from __future__ import annotations
 
 import csv
 import json
+import logging
 import math
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import IO, Any
 
 import pandas as pd
 import yaml
 
 from prebook_sumo.config import Config, config_to_dict
-from prebook_sumo.model import ServiceParams, TripSpec
+from prebook_sumo.model import RequestEvent, RequestRecord, RequestStatus, ServiceParams, StopEvent
+from prebook_sumo.results.kpi import RunInfo, background_trips, compute_kpis
+
+log = logging.getLogger(__name__)
 
 REQUEST_COLUMNS = (
     "id",
@@ -64,189 +72,215 @@ STOP_COLUMNS = (
 )
 
 
-@dataclass
-class RequestRecord:
-    """What happened to one request (mutable while the run goes on)."""
+REQUEST_LOG_COLUMNS = ("time", "id", "status", "vehicle", "pickup_arrival")
+REQUEST_LOG = "request_log.csv"
 
-    trip: TripSpec
-    boarding_time: float
-    max_wait: float
-    status: str = "pending"  # pending | accepted | rejected | onboard | served
-    vehicle: str = ""
-    answer_time: float = math.nan
-    pickup_arrival: float = math.nan
-    pickup_time: float = math.nan
-    dropoff_time: float = math.nan
 
-    @classmethod
-    def of(cls, trip: TripSpec, params: ServiceParams) -> RequestRecord:
-        return cls(trip, params.boarding_time, params.max_wait)
+def request_row(rec: RequestRecord, params: ServiceParams) -> dict[str, Any]:
+    """One row of ``requests.csv``."""
+    r, tr = rec.trip.request, rec.trip
+    ivt = rec.dropoff_time - rec.pickup_time
+    return {
+        "id": r.id,
+        "kind": r.kind.value,
+        "request_time": r.request_time,
+        "earliest_pickup": r.earliest_pickup,
+        "latest_pickup": r.earliest_pickup + params.max_wait,
+        "origin_edge": r.origin.edge,
+        "origin_pos": r.origin.offset,
+        "destination_edge": r.destination.edge,
+        "destination_pos": r.destination.offset,
+        "direct_time": round(tr.direct_time, 3),
+        "direct_distance": round(tr.direct_distance, 2),
+        "status": rec.status.outcome,
+        "vehicle": rec.vehicle if rec.status is not RequestStatus.REJECTED else "",
+        "answer_time": rec.answer_time,
+        "pickup_arrival": rec.pickup_arrival,
+        "pickup_time": rec.pickup_time,
+        "dropoff_time": rec.dropoff_time,
+        "wait": rec.pickup_time - r.earliest_pickup,
+        "in_vehicle_time": ivt,
+        "detour_ratio": (ivt - params.boarding_time) / tr.direct_time - 1.0
+        if tr.direct_time > 0
+        else math.nan,
+        "late_pickup": (
+            max(0.0, rec.pickup_time - r.earliest_pickup - params.max_wait)
+            if not math.isnan(rec.pickup_time)
+            else math.nan
+        ),
+    }
 
-    def accept(self, t: float) -> None:
-        if self.status != "pending":
-            raise RuntimeError(f"request {self.trip.id} accepted twice or after rejection ({self.status})")
-        self.status, self.answer_time = "accepted", t
 
-    def reject(self, t: float) -> None:
-        if self.status != "pending":
-            raise RuntimeError(f"request {self.trip.id} rejected after it was answered ({self.status})")
-        self.status, self.answer_time = "rejected", t
+def requests_frame(records: Iterable[RequestRecord], params: ServiceParams) -> pd.DataFrame:
+    """The table of ``requests.csv``."""
+    return pd.DataFrame([request_row(r, params) for r in records], columns=list(REQUEST_COLUMNS))
 
-    def pick_up(self, vehicle: str, *, arrival: float, pickup_time: float) -> None:
-        if self.status != "accepted":
-            raise RuntimeError(f"request {self.trip.id} picked up while {self.status}")
-        self.status, self.vehicle = "onboard", vehicle
-        self.pickup_arrival, self.pickup_time = arrival, pickup_time
 
-    def drop_off(self, *, dropoff_time: float) -> None:
-        if self.status != "onboard":
-            raise RuntimeError(f"request {self.trip.id} dropped off while {self.status}")
-        self.status, self.dropoff_time = "served", dropoff_time
+def stop_fields(s: StopEvent) -> list[str]:
+    """One row of ``vehicle_stops.csv``, as written (its rounding is part of the format)."""
+    return [
+        s.vehicle,
+        s.edge,
+        f"{s.offset:.2f}",
+        f"{s.arrival:g}",
+        f"{s.departure:g}",
+        s.kind,
+        ";".join(s.boarded),
+        ";".join(s.alighted),
+        str(s.occupancy_after),
+        f"{s.odometer:.2f}",
+        f"{s.plan_time:g}",
+        f"{s.planned_arrival:.2f}",
+    ]
 
-    @property
-    def final_status(self) -> str:
-        return {"served": "served", "rejected": "rejected"}.get(self.status, "unfinished")
 
-    def row(self) -> dict[str, Any]:
-        r, tr = self.trip.request, self.trip
-        ivt = self.dropoff_time - self.pickup_time
-        return {
-            "id": r.id,
-            "kind": r.kind.value,
-            "request_time": r.request_time,
-            "earliest_pickup": r.earliest_pickup,
-            "latest_pickup": r.earliest_pickup + self.max_wait,
-            "origin_edge": r.origin.edge,
-            "origin_pos": r.origin.offset,
-            "destination_edge": r.destination.edge,
-            "destination_pos": r.destination.offset,
-            "direct_time": round(tr.direct_time, 3),
-            "direct_distance": round(tr.direct_distance, 2),
-            "status": self.final_status,
-            "vehicle": self.vehicle if self.status != "rejected" else "",
-            "answer_time": self.answer_time,
-            "pickup_arrival": self.pickup_arrival,
-            "pickup_time": self.pickup_time,
-            "dropoff_time": self.dropoff_time,
-            "wait": self.pickup_time - r.earliest_pickup,
-            "in_vehicle_time": ivt,
-            "detour_ratio": (ivt - self.boarding_time) / tr.direct_time - 1.0
-            if tr.direct_time > 0
-            else math.nan,
-            "late_pickup": (
-                max(0.0, self.pickup_time - r.earliest_pickup - self.max_wait)
-                if not math.isnan(self.pickup_time)
-                else math.nan
-            ),
-        }
+_FLOAT_STOP_COLUMNS = frozenset(
+    {"offset", "arrival", "departure", "odometer", "plan_time", "planned_arrival"}
+)
+
+
+def stops_frame(stops: Sequence[StopEvent]) -> pd.DataFrame:
+    """The table of ``vehicle_stops.csv`` with the values as written (so KPIs from memory
+    equal KPIs from the file)."""
+    rows = [stop_fields(s) for s in stops]
+    cols: dict[str, list[Any]] = {c: [r[k] for r in rows] for k, c in enumerate(STOP_COLUMNS)}
+    for c in _FLOAT_STOP_COLUMNS:
+        cols[c] = [float(v) for v in cols[c]]
+    cols["occupancy_after"] = [int(v) for v in cols["occupancy_after"]]
+    frame = pd.DataFrame(cols, columns=list(STOP_COLUMNS))
+    return frame.astype({c: float for c in _FLOAT_STOP_COLUMNS} | {"occupancy_after": int})
+
+
+def request_log_fields(e: RequestEvent) -> list[str]:
+    status = e.status.value if e.status is not None else "assigned"
+    return [f"{e.time:g}", e.request_id, status, e.vehicle, f"{e.pickup_arrival:g}"]
 
 
 @dataclass(frozen=True)
-class StopRecord:
-    vehicle: str
-    edge: str
-    offset: float
-    arrival: float
-    departure: float
-    kind: str
-    boarded: tuple[str, ...]
-    alighted: tuple[str, ...]
-    occupancy_after: int
-    odometer: float
-    plan_time: float
-    planned_arrival: float
+class RunStats:
+    """Counters and timers of a run that go into ``kpis.json`` beside the tables."""
+
+    wall_seconds: float
+    sumo_seconds: float
+    operator_seconds: float
+    batches: int
+    teleports: int
+    repositionings: int
+    suboptimal_batches: int
+    push_errors: int
+    interrupted: bool
 
 
-class RunOutputs:
-    """Writes one run folder."""
+@dataclass(frozen=True)
+class StopReason:
+    """Why and when a run ended before its end (an error, a signal)."""
+
+    reason: str
+    time: float | None
+
+    def to_json(self) -> dict[str, Any]:
+        return {"reason": self.reason, "time": self.time}
+
+
+class RunFiles:
+    """One run folder: the logs appended while the run goes on, the tables at the end.
+
+    The two logs are line-buffered: every row reaches the OS when it is written, so a
+    killed process leaves them complete up to its last event.
+    """
 
     def __init__(self, output_dir: Path, cfg: Config, params: ServiceParams) -> None:
         self.dir = Path(output_dir)
         self.dir.mkdir(parents=True, exist_ok=True)
         self.cfg = cfg
         self.params = params
-        self._stops_fh = (self.dir / "vehicle_stops.csv").open("w", newline="", buffering=1)
-        self._stops = csv.writer(self._stops_fh)
-        self._stops.writerow(STOP_COLUMNS)
         (self.dir / "config.resolved.yaml").write_text(yaml.safe_dump(config_to_dict(cfg), sort_keys=False))
+        self._stops_fh = self._open_log("vehicle_stops.csv", STOP_COLUMNS)
+        self._requests_fh = self._open_log(REQUEST_LOG, REQUEST_LOG_COLUMNS)
+        self._stops = csv.writer(self._stops_fh)
+        self._requests = csv.writer(self._requests_fh)
+
+    def _open_log(self, name: str, columns: Sequence[str]) -> IO[str]:
+        fh = (self.dir / name).open("w", newline="", buffering=1)
+        csv.writer(fh).writerow(columns)
+        return fh
+
+    def add_stop(self, s: StopEvent) -> None:
+        self._stops.writerow(stop_fields(s))
+
+    def add_request_event(self, e: RequestEvent) -> None:
+        self._requests.writerow(request_log_fields(e))
 
     def close(self) -> None:
-        """Close the stop log without writing the rest (a run that failed)."""
-        self._stops_fh.close()
-
-    def add_stop(self, s: StopRecord) -> None:
-        self._stops.writerow(
-            [
-                s.vehicle,
-                s.edge,
-                f"{s.offset:.2f}",
-                f"{s.arrival:g}",
-                f"{s.departure:g}",
-                s.kind,
-                ";".join(s.boarded),
-                ";".join(s.alighted),
-                s.occupancy_after,
-                f"{s.odometer:.2f}",
-                f"{s.plan_time:g}",
-                f"{s.planned_arrival:.2f}",
-            ]
-        )
+        """Close both logs (safe to call twice, and after a write failed)."""
+        for fh in (self._stops_fh, self._requests_fh):
+            try:
+                fh.close()
+            except OSError as exc:  # e.g. a full disk: the buffered tail is lost, say so
+                log.warning("could not close %s: %s", fh.name, exc)
 
     def write(
         self,
         *,
-        records: dict[str, RequestRecord],
+        records: Iterable[RequestRecord],
+        stops: Sequence[StopEvent],
         odometers: dict[str, float],
-        wall_seconds: float,
-        sumo_seconds: float,
-        operator_seconds: float,
-        batches: int,
-        teleports: int,
-        repositionings: int,
-        suboptimal_batches: int = 0,
-        push_errors: int,
-        interrupted: bool,
-        network: Any,
+        stats: RunStats,
         extra: dict[str, Any] | None = None,
-        fleet_ids: frozenset[str] | None = None,
-    ) -> dict[str, Any]:
-        """Write the tables and ``kpis.json``; ``extra`` adds sections (live travel
-        times, background demand) to the KPIs."""
-        from prebook_sumo.results.kpi import RunInfo, background_trips, compute_kpis
-
-        self._stops_fh.close()
-        requests = pd.DataFrame([rec.row() for rec in records.values()], columns=list(REQUEST_COLUMNS))
+        fleet_ids: frozenset[str] = frozenset(),
+        stopped: StopReason | None = None,
+    ) -> tuple[dict[str, Any], pd.DataFrame, pd.DataFrame]:
+        """Close the logs; write ``requests.csv``, ``vehicle_odometers.csv`` and
+        ``kpis.json``; return the KPIs and the two tables. ``extra`` adds sections (live
+        travel times, background demand) to the KPIs."""
+        self.close()
+        requests = requests_frame(records, self.params)
         requests.to_csv(self.dir / "requests.csv", index=False)
         pd.DataFrame({"vehicle": list(odometers), "odometer": list(odometers.values())}).to_csv(
             self.dir / "vehicle_odometers.csv", index=False
         )
-        stops = read_stops(self.dir / "vehicle_stops.csv")
+        table = stops_frame(stops)
+        kpis = self._kpis(requests, table, odometers, stats, fleet_ids)
+        kpis.update(extra or {})
+        if stopped is not None:
+            kpis["stopped"] = stopped.to_json()
+        (self.dir / "kpis.json").write_text(
+            json.dumps(kpis, indent=2, allow_nan=False, default=_json_default)
+        )
+        return kpis, requests, table
+
+    def _kpis(
+        self,
+        requests: pd.DataFrame,
+        stops: pd.DataFrame,
+        odometers: dict[str, float],
+        stats: RunStats,
+        fleet_ids: frozenset[str],
+    ) -> dict[str, Any]:
+        """The one call into :mod:`prebook_sumo.results.kpi`."""
+        cfg = self.cfg
         info = RunInfo(
-            fleet_size=self.cfg.fleet.size,
-            start=self.cfg.simulation.start,
-            end=self.cfg.simulation.end,
-            wall_seconds=wall_seconds,
-            sumo_seconds=sumo_seconds,
-            operator_seconds=operator_seconds,
-            batches=batches,
-            teleports=teleports,
-            repositionings=repositionings,
-            suboptimal_batches=suboptimal_batches,
-            push_errors=push_errors,
-            interrupted=interrupted,
+            fleet_size=cfg.fleet.size,
+            start=cfg.simulation.start,
+            end=cfg.simulation.end,
+            wall_seconds=stats.wall_seconds,
+            sumo_seconds=stats.sumo_seconds,
+            operator_seconds=stats.operator_seconds,
+            batches=stats.batches,
+            teleports=stats.teleports,
+            repositionings=stats.repositionings,
+            suboptimal_batches=stats.suboptimal_batches,
+            push_errors=stats.push_errors,
+            interrupted=stats.interrupted,
         )
         edgedata = self.dir / "edgedata.xml"
         kpis = compute_kpis(
             requests, stops, odometers, self.params, info, edgedata=edgedata if edgedata.is_file() else None
         )
-        kpis.update(extra or {})
         tripinfo = self.dir / "tripinfo.xml"
-        if self.cfg.background.file is not None and tripinfo.is_file():
-            fleet = set(fleet_ids or ()) | set(odometers) | set(stops["vehicle"].astype(str))
+        if cfg.background.file is not None and tripinfo.is_file():
+            fleet = set(fleet_ids) | set(odometers) | set(stops["vehicle"].astype(str))
             kpis["background_trips"] = background_trips(tripinfo, fleet)
-        (self.dir / "kpis.json").write_text(
-            json.dumps(kpis, indent=2, allow_nan=False, default=_json_default)
-        )
         return kpis
 
 

@@ -17,6 +17,7 @@ from __future__ import annotations
 import logging
 import os
 import shutil
+from collections.abc import Collection
 from dataclasses import dataclass
 from pathlib import Path
 from types import ModuleType
@@ -119,8 +120,15 @@ class SumoProcess:
         return self._api
 
     def step(self) -> float:
-        self.api.simulationStep()
-        return float(self.api.simulation.getTime())
+        """One SUMO step; the new time. SUMO's own errors (a bad route in a loaded file, a
+        vehicle it cannot insert) become a SimulationError with SUMO's message."""
+        api = self.api
+        try:
+            api.simulationStep()
+        except (api.TraCIException, api.FatalTraCIError) as exc:
+            message = " ".join(str(exc).split())
+            raise SimulationError(f"SUMO: {message} (see {self.output_dir / 'sumo.log'})") from None
+        return float(api.simulation.getTime())
 
     @property
     def time(self) -> float:
@@ -192,7 +200,7 @@ class SumoSession(SumoProcess):
             cmd += ["--route-files", ",".join(str(p) for p in self.route_files), "--scale", f"{self.scale:g}"]
         return cmd
 
-    def teleports(self, fleet: set[str] | None = None) -> int:
+    def teleports(self, fleet: Collection[str] | None = None) -> int:
         """Vehicles teleported in the last step (of ``fleet`` only, if given)."""
         if fleet is None:
             return int(self.api.simulation.getStartingTeleportNumber())

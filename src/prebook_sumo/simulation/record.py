@@ -1,0 +1,117 @@
+"""The run's record besides the ledger: counters, stop events, the result, the fleet table.
+
+Pure helpers of :mod:`prebook_sumo.simulation.loop`, kept apart so the loop reads as the
+story of a step.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import pandas as pd
+
+from prebook_sumo.errors import PrebookSumoError
+from prebook_sumo.model import Position, StopEvent
+from prebook_sumo.results.writers import RunStats, StopReason
+from prebook_sumo.simulation.fleet import Vehicle
+from prebook_sumo.sumo.background import BackgroundDemand
+
+
+@dataclass(frozen=True)
+class RunResult:
+    """A finished (or stopped) run: its folder, KPIs and the two tables as DataFrames
+    (the columns of ``requests.csv`` and ``vehicle_stops.csv``)."""
+
+    output_dir: Path
+    kpis: dict[str, Any]
+    requests: pd.DataFrame
+    stops: pd.DataFrame
+    stopped: StopReason | None = None
+
+
+@dataclass
+class Counters:
+    """What a run counts and times besides its events."""
+
+    operator_seconds: float = 0.0
+    sumo_seconds: float = 0.0
+    batches: int = 0
+    suboptimal_batches: int = 0  # solver stopped at its time limit: result may depend on load
+    push_errors: int = 0
+    teleports: int = 0
+    repositionings: int = 0
+
+    def stats(self, wall_seconds: float, extra_sumo_seconds: float, interrupted: bool) -> RunStats:
+        return RunStats(
+            wall_seconds=wall_seconds,
+            sumo_seconds=self.sumo_seconds + extra_sumo_seconds,
+            operator_seconds=self.operator_seconds,
+            batches=self.batches,
+            teleports=self.teleports,
+            repositionings=self.repositionings,
+            suboptimal_batches=self.suboptimal_batches,
+            push_errors=self.push_errors,
+            interrupted=interrupted,
+        )
+
+
+def stop_event(veh: Vehicle) -> StopEvent:
+    """The stop the vehicle serves (or just served), for the stop log; its planned arrival
+    is that of the first stop of the group the last plan predicted."""
+    assert veh.stop_pos is not None
+    planned = [veh.planned_arrival.get((s.request_id, s.kind)) for s in veh.serving]
+    plan = next((p for p in planned if p is not None), None)
+    return StopEvent(
+        vehicle=veh.id,
+        edge=veh.stop_pos.edge,
+        offset=veh.stop_pos.offset,
+        arrival=veh.arrival,
+        departure=veh.service_end,
+        boarded=tuple(veh.boarded),
+        alighted=tuple(veh.alighted),
+        occupancy_after=len(veh.onboard),
+        odometer=veh.arrival_odometer,
+        plan_time=plan[0] if plan else math.nan,
+        planned_arrival=plan[1] if plan else math.nan,
+    )
+
+
+def fleet_frame(vehicles: Iterable[Vehicle], where: Callable[[Vehicle], Position | None]) -> pd.DataFrame:
+    """One row per vehicle: phase, position, passengers, plan."""
+    rows = []
+    for veh in vehicles:
+        at = where(veh)
+        rows.append(
+            {
+                "vehicle": veh.id,
+                "phase": veh.phase.value,
+                "edge": at.edge if at else "",
+                "offset": at.offset if at else math.nan,
+                "onboard": len(veh.onboard),
+                "planned_stops": len(veh.queue),
+                "next_stop": f"{veh.queue[0].kind.value} {veh.queue[0].request_id}" if veh.queue else "",
+            }
+        )
+    return pd.DataFrame(rows)
+
+
+def background_section(bg: BackgroundDemand, pending: int, stopped_at: float) -> dict[str, Any]:
+    return {
+        "source": str(bg.source),
+        "trips_in_window": bg.trips,
+        "trips_outside_window": bg.outside_window,
+        "scale": bg.scale,
+        "not_inserted_at_end": pending,
+        # trips departing after this were never loaded: the run ended before them
+        "simulation_stopped_at": stopped_at,
+    }
+
+
+def one_line(exc: BaseException) -> str:
+    """An error as one line: its message (with its type, unless it is a user error)."""
+    text = " ".join(str(exc).split()) or type(exc).__name__
+    return text if isinstance(exc, PrebookSumoError) else f"{type(exc).__name__}: {text}"

@@ -1,0 +1,138 @@
+"""How the operator's travel times follow SUMO during a run, chosen once per run.
+
+* :class:`FactorTimes` (``network.travel_times: factor``): the oracle keeps its hourly
+  travel-time factors; SUMO's fleet follows them through a calibrated speed factor set
+  every hour (none without calibration).
+* :class:`LiveTimes` (``network.travel_times: live``): SUMO's edge times are sampled at
+  every batch, smoothed, and handed to the oracle every ``network.live_interval``, with an
+  optional correction learnt from the fleet's own drives (see
+  :mod:`prebook_sumo.network.live_times`).
+
+The loop calls the same three hooks on either: :meth:`hour` when a new hour starts,
+:meth:`batch` before each operator batch, :meth:`leg` when a stop is reached.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Iterable
+from typing import Any, Protocol
+
+import numpy as np
+
+from prebook_sumo.config import Config
+from prebook_sumo.model import VehicleId
+from prebook_sumo.network.calibration import SpeedCalibration
+from prebook_sumo.network.live_times import EdgeTimeSmoother, EtaCorrector
+from prebook_sumo.network.oracle import SumoNetwork
+from prebook_sumo.sumo import SumoSession
+
+
+class TimesUpdater(Protocol):
+    sumo_seconds: float
+
+    def hour(self, t: float, session: SumoSession, fleet: Iterable[VehicleId]) -> None: ...
+
+    def batch(self, t: float, session: SumoSession) -> None: ...
+
+    @property
+    def learns_legs(self) -> bool: ...
+
+    def leg(self, plan_time: float, planned: float, arrival: float) -> None: ...
+
+    def kpis(self) -> dict[str, Any]: ...
+
+
+class FactorTimes:
+    """Hourly factors in the oracle; SUMO's fleet slowed to match them (if calibrated)."""
+
+    def __init__(self, network: SumoNetwork, calibration: SpeedCalibration | None) -> None:
+        self.network = network
+        self.calibration = calibration
+        self.sumo_seconds = 0.0
+
+    def hour(self, t: float, session: SumoSession, fleet: Iterable[VehicleId]) -> None:
+        if self.calibration is None:
+            return
+        s = self.calibration.speed_factor_for(self.network.factors.at(t))
+        # every fleet vehicle, not just those on a lane: a vehicle pulling out of a
+        # parking stop is missing from SUMO's vehicle list but must get the factor too
+        for vid in fleet:
+            session.set_speed_factor(vid, s)
+
+    def batch(self, t: float, session: SumoSession) -> None:
+        return None
+
+    @property
+    def learns_legs(self) -> bool:
+        return False
+
+    def leg(self, plan_time: float, planned: float, arrival: float) -> None:
+        return None
+
+    def kpis(self) -> dict[str, Any]:
+        return {}
+
+
+class LiveTimes:
+    """SUMO's smoothed edge times in the oracle, updated every ``live_interval``."""
+
+    def __init__(self, cfg: Config, network: SumoNetwork) -> None:
+        self.network = network
+        self.interval = cfg.network.live_interval
+        self.smoothing = cfg.network.live_smoothing
+        self.smoother = EdgeTimeSmoother(network.free_time, cfg.network.live_smoothing)
+        self.corrector = EtaCorrector() if cfg.network.live_correction else None
+        self.next_update: float | None = None  # the first batch, after the pre-booking plan
+        self.updates = 0
+        self.factor = 1.0
+        self.sumo_seconds = 0.0
+
+    def hour(self, t: float, session: SumoSession, fleet: Iterable[VehicleId]) -> None:
+        return None
+
+    def batch(self, t: float, session: SumoSession) -> None:
+        """Sample SUMO's edge times; hand the smoothed times to the oracle when due."""
+        s0 = time.perf_counter()
+        sample = session.edge_travel_times(self.network.edge_ids)
+        self.sumo_seconds += time.perf_counter() - s0
+        self.smoother.add(np.asarray(sample))
+        if self.next_update is None:
+            self.next_update = t
+        if t < self.next_update:
+            return
+        if self.corrector is not None:
+            self.factor = self.corrector.update(t)
+        self.network.set_live_edge_times(self.smoother.value, self.factor)
+        self.updates += 1
+        self.next_update += self.interval
+
+    @property
+    def learns_legs(self) -> bool:
+        """Drives planned on live times teach the correction (not the pre-booking plan)."""
+        return self.corrector is not None and self.updates > 0
+
+    def leg(self, plan_time: float, planned: float, arrival: float) -> None:
+        if self.corrector is not None:
+            self.corrector.add(plan_time, planned, arrival)
+
+    def kpis(self) -> dict[str, Any]:
+        return {
+            "live_travel_times": {
+                "updates": self.updates,
+                "samples": self.smoother.samples,
+                "interval_s": self.interval,
+                "smoothing": self.smoothing,
+                "final_slowdown_over_free_flow": self.smoother.slowdown(),
+                "correction": self.corrector is not None,
+                "final_correction_factor": self.factor,
+                "correction_legs": self.corrector.legs if self.corrector else 0,
+            }
+        }
+
+
+def times_updater(cfg: Config, network: SumoNetwork, calibration: SpeedCalibration | None) -> TimesUpdater:
+    """The updater of ``network.travel_times``."""
+    if cfg.network.travel_times == "live":
+        return LiveTimes(cfg, network)
+    return FactorTimes(network, calibration)
