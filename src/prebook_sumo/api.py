@@ -42,9 +42,7 @@ def load_config(
     return _load_config(Path(path) if path is not None else None, items)
 
 
-def run(
-    cfg: Config | Scenario, output_dir: str | Path | None = None, *, progress: bool = False
-) -> RunResult:
+def run(cfg: Config | Scenario, output_dir: str | Path | None = None, *, progress: bool = False) -> RunResult:
     """Run a scenario to its end; its run folder (default: ``output.dir``) and result."""
     return _run(cfg, Path(output_dir) if output_dir is not None else None, progress=progress)
 
