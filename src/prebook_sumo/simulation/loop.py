@@ -16,7 +16,6 @@ still writes the tables and ``kpis.json`` with ``"stopped"``.
 from __future__ import annotations
 
 import logging
-import math
 import sys
 import time
 from collections.abc import Callable, Sequence
@@ -54,6 +53,7 @@ from prebook_sumo.simulation.commands import (
 from prebook_sumo.simulation.fleet import Vehicle
 from prebook_sumo.simulation.ledger import Ledger
 from prebook_sumo.simulation.record import (
+    Agenda,
     Counters,
     RunResult,
     background_section,
@@ -107,13 +107,7 @@ class CoSimulation:
         self.stopped: StopReason | None = None
         self.result: RunResult | None = None
         self.t = cfg.simulation.start
-        self._online = sorted(
-            (t for t in self.trips.values() if t.request.kind is RequestKind.ON_DEMAND),
-            key=lambda t: (t.request.request_time, t.id),
-        )
-        self._cursor = 0
-        self._hour = -1
-        self._next_batch = self._next_reposition = math.inf
+        self.agenda = Agenda.of(self.trips.values(), cfg.operator)
         self._repositioned_for: set[RequestId] = set()
         self._bar: tqdm[Any] | None = None
         self._wall0 = time.perf_counter()
@@ -139,10 +133,11 @@ class CoSimulation:
         if self.result is not None:
             raise SimulationError("the run has finished; build a new CoSimulation to run again")
         self._start()
-        self._new_hour()
+        if self.agenda.new_hour(self.t):
+            self._svc().times.hour(self.t, self._svc().session, self.vehicles)
         t = self.t = self._sumo_step()
         self._svc().step(t)
-        if t >= self._next_batch:
+        if self.agenda.batch_due(t):
             self._batch(t)
         self._show_progress(t)
         return t
@@ -187,8 +182,7 @@ class CoSimulation:
             self.vehicles.values(), self.scenario.start_positions, self.session, self.service.arrivals
         )
         self._prebook(self.t)
-        self._next_batch = self.t
-        self._next_reposition = self.t + cfg.operator.repositioning_period
+        self.agenda.begin(self.t)
         if self.progress:
             self._bar = tqdm(total=sim.end + sim.drain - sim.start, unit="sim s", mininterval=1.0)
         return self.t
@@ -202,15 +196,9 @@ class CoSimulation:
 
     def _batch(self, t: float) -> None:
         self._svc().times.batch(t, self._svc().session)
-        new = []
-        while self._cursor < len(self._online) and self._online[self._cursor].request.request_time <= t:
-            new.append(self._online[self._cursor].id)
-            self._cursor += 1
-        self._answer(t, new)
-        self._next_batch += self.cfg.operator.delta_t
-        if self.cfg.operator.repositioning and t >= self._next_reposition:
+        self._answer(t, self.agenda.asked_by(t))
+        if self.agenda.reposition_due(t):
             self._reposition(t)
-            self._next_reposition += self.cfg.operator.repositioning_period
 
     # -- setup -------------------------------------------------------------------------
     def _prebook(self, t: float) -> None:
@@ -401,12 +389,6 @@ class CoSimulation:
             return fn()
         finally:
             self.count.operator_seconds += time.perf_counter() - o0
-
-    def _new_hour(self) -> None:
-        hour = int(self.t // 3600)
-        if hour != self._hour:
-            self._svc().times.hour(self.t, self._svc().session, self.vehicles)
-            self._hour = hour
 
     def _show_progress(self, t: float) -> None:
         if self._bar is not None:

@@ -14,8 +14,9 @@ from typing import Any
 
 import pandas as pd
 
+from prebook_sumo.config import OperatorConfig
 from prebook_sumo.errors import PrebookSumoError
-from prebook_sumo.model import Position, StopEvent
+from prebook_sumo.model import Position, RequestId, RequestKind, StopEvent, TripSpec
 from prebook_sumo.results.writers import RunStats, StopReason
 from prebook_sumo.simulation.fleet import Vehicle
 from prebook_sumo.sumo.background import BackgroundDemand
@@ -31,6 +32,57 @@ class RunResult:
     requests: pd.DataFrame
     stops: pd.DataFrame
     stopped: StopReason | None = None
+
+
+@dataclass
+class Agenda:
+    """When the loop does what: a batch every Δt (the on-demand requests asked since the
+    last one), repositioning every period, the speed factor every hour."""
+
+    online: list[TripSpec]  # on-demand trips by request time
+    delta_t: float
+    repositioning_period: float | None  # None: no repositioning
+    cursor: int = 0
+    next_batch: float = math.inf
+    next_reposition: float = math.inf
+    hour: int = -1
+
+    @classmethod
+    def of(cls, trips: Iterable[TripSpec], op: OperatorConfig) -> Agenda:
+        online = sorted(
+            (t for t in trips if t.request.kind is RequestKind.ON_DEMAND),
+            key=lambda t: (t.request.request_time, t.id),
+        )
+        return cls(online, op.delta_t, op.repositioning_period if op.repositioning else None)
+
+    def begin(self, t: float) -> None:
+        """The fleet is in place and the pre-bookings planned: the first batch is now."""
+        self.next_batch = t
+        if self.repositioning_period is not None:
+            self.next_reposition = t + self.repositioning_period
+
+    def new_hour(self, t: float) -> bool:
+        hour = int(t // 3600)
+        changed, self.hour = hour != self.hour, hour
+        return changed
+
+    def batch_due(self, t: float) -> bool:
+        return t >= self.next_batch
+
+    def asked_by(self, t: float) -> list[RequestId]:
+        """The on-demand requests asked since the last batch; schedules the next batch."""
+        new = []
+        while self.cursor < len(self.online) and self.online[self.cursor].request.request_time <= t:
+            new.append(self.online[self.cursor].id)
+            self.cursor += 1
+        self.next_batch += self.delta_t
+        return new
+
+    def reposition_due(self, t: float) -> bool:
+        if self.repositioning_period is None or t < self.next_reposition:
+            return False
+        self.next_reposition += self.repositioning_period
+        return True
 
 
 @dataclass
