@@ -26,3 +26,8 @@ class DemandError(PrebookSumoError):
 
 class SimulationError(PrebookSumoError):
     """SUMO could not be started or driven."""
+
+
+class RunFolderError(PrebookSumoError):
+    """A run folder given to ``audit`` (or read back otherwise) lacks a file or holds a
+    damaged one; the message names the file and what is wrong with it."""

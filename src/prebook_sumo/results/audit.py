@@ -1,45 +1,88 @@
 """Audit of a finished run folder: does every promise and constraint hold in SUMO?
 
-Pure checks over the outputs (``requests.csv``, ``vehicle_stops.csv``,
+Pure checks over the outputs (``requests.csv``, ``vehicle_stops.csv``, ``kpis.json``,
 ``vehicle_odometers.csv``, ``tripinfo.xml``, ``config.resolved.yaml``), so they also work
-on runs of SUMO's own dispatchers and on runs made elsewhere. Tolerances are stated
-where they are used: time checks allow ``TIME_STEPS`` SUMO steps because SUMO reports
-arrivals and releases vehicles on whole steps.
+on runs of SUMO's own dispatchers and on runs made elsewhere. A damaged folder is refused
+with one :class:`~prebook_sumo.errors.RunFolderError` naming the file (:mod:`run_files`).
+
+Findings come in two families:
+
+* **integrity** (:attr:`Check.integrity`): a customer lost, a customer in two states, an
+  occupancy over capacity, a pick-up before ``t_e``, a stop log that disagrees with the
+  requests, fleet km that do not add up. A correct run has none; any fails the audit.
+* **promises broken by traffic**: late pick-ups and detours over the limit, judged by
+  :func:`prebook_sumo.results.promises.judge` exactly as ``kpis.json`` judges them (same
+  tolerance of two SUMO steps). The planner only accepts schedules that keep every
+  promise, so they appear where SUMO drives slower than planned (traffic lights, jams);
+  they fail the audit only when it is ``strict``.
 """
 
 from __future__ import annotations
 
 import math
-import xml.etree.ElementTree as ET
-from collections import defaultdict
+from collections import Counter
+from collections.abc import Mapping
 from dataclasses import dataclass, field
+from enum import Enum
 from pathlib import Path
 
 import pandas as pd
-import yaml
 
-from prebook_sumo.errors import PrebookSumoError
-from prebook_sumo.results.writers import read_stops
+from prebook_sumo.results import run_files
+from prebook_sumo.results.promises import ROUNDING, PromiseRules, judge
+from prebook_sumo.results.run_files import AuditSettings
 
-TIME_STEPS = 2  # allowed timing slack, in SUMO steps
 ODOMETER_REL_TOL = 0.01
 ODOMETER_ROUNDING = 0.01  # m: vehicle_stops.csv writes odometers to 0.01 m (a reading can round up)
+STATUSES = ("served", "rejected", "unfinished")
+SHOWN = 30  # findings of one family listed in the summary
 
 
-@dataclass
+class Check(Enum):
+    """What a finding is about."""
+
+    LOST = "customer lost"
+    TWO_STATES = "customer in two states"
+    EARLY_PICKUP = "picked up before t_e"
+    OCCUPANCY = "occupancy"
+    RECORD = "inconsistent record"
+    STOP_LOG = "stop log disagrees with requests"
+    FLEET_KM = "fleet km"
+    LATE_PICKUP = "late pick-up"
+    DETOUR_OVER = "detour over limit"
+
+    @property
+    def integrity(self) -> bool:
+        """True for integrity violations, False for promises broken by traffic."""
+        return self not in (Check.LATE_PICKUP, Check.DETOUR_OVER)
+
+
+@dataclass(frozen=True)
+class Finding:
+    check: Check
+    message: str
+
+
+@dataclass(frozen=True)
 class AuditReport:
-    """``violations``: integrity failures (lost customers, inconsistent accounting, early
-    pick-ups, over capacity, km mismatch) — a correct run has none. ``promise_breaks``:
-    customers picked up after their window or riding longer than the detour limit. The
-    planner only accepts schedules that keep every promise, so on a net where SUMO's times
-    follow the plan (the demo) there are none; where real traffic (e.g. traffic lights)
-    makes SUMO slower than planned they measure how often promises break, and ``strict``
-    counts them as failures."""
+    """The findings of one audit. ``kept_share``: the share of picked-up customers whose
+    promises held (the same number as ``kpis.json`` ``promises.kept_share``)."""
 
     run_dir: Path
-    violations: list[str] = field(default_factory=list)
-    promise_breaks: list[str] = field(default_factory=list)
-    checked: dict[str, int] = field(default_factory=dict)
+    findings: tuple[Finding, ...] = ()
+    checked: Mapping[str, float] = field(default_factory=dict)
+    rules: PromiseRules | None = None
+    kept_share: float | None = None
+
+    @property
+    def violations(self) -> tuple[str, ...]:
+        """Integrity violations (messages)."""
+        return tuple(f.message for f in self.findings if f.check.integrity)
+
+    @property
+    def promise_breaks(self) -> tuple[str, ...]:
+        """Promises broken by traffic (messages)."""
+        return tuple(f.message for f in self.findings if not f.check.integrity)
 
     @property
     def ok(self) -> bool:
@@ -47,161 +90,214 @@ class AuditReport:
 
     @property
     def strict_ok(self) -> bool:
-        return not self.violations and not self.promise_breaks
+        return not self.findings
+
+    def count(self, check: Check) -> int:
+        return sum(f.check is check for f in self.findings)
 
     def summary(self, *, strict: bool = False) -> str:
         passed = self.strict_ok if strict else self.ok
-        head = f"audit of {self.run_dir}: {'PASSED' if passed else 'FAILED'}"
-        lines = [head] + [f"  checked {k}: {v}" for k, v in self.checked.items()]
-        lines += [f"  VIOLATION: {v}" for v in self.violations[:30]]
-        if len(self.violations) > 30:
-            lines.append(f"  ... and {len(self.violations) - 30} more")
-        if self.promise_breaks:
-            served = max(self.checked.get("served", 0), 1)
-            lines.append(
-                f"  promises broken by real traffic: {len(self.promise_breaks)} "
-                f"({len(self.promise_breaks) / served:.1%} of served); e.g."
-            )
-            lines += [f"    {v}" for v in self.promise_breaks[:5]]
-        else:
-            lines.append("  every promise kept (pick-up windows and detour limits)")
+        lines = [f"audit of {self.run_dir}: {'PASSED' if passed else 'FAILED'}"]
+        lines += [f"  checked {k}: {v:g}" for k, v in self.checked.items()]
+        lines += self._integrity_lines() + self._promise_lines(strict)
         return "\n".join(lines)
+
+    def _integrity_lines(self) -> list[str]:
+        if self.ok:
+            return [
+                "  integrity: no violation (no customer lost or in two states, occupancy within "
+                "capacity, nobody picked up before t_e, stop log and fleet km consistent)"
+            ]
+        counts = Counter(f.check.value for f in self.findings if f.check.integrity)
+        lines = [
+            f"  integrity: {len(self.violations)} violation(s), failing the audit: "
+            + ", ".join(f"{k} {n}" for k, n in counts.items())
+        ]
+        lines += [f"  VIOLATION: {v}" for v in self.violations[:SHOWN]]
+        if len(self.violations) > SHOWN:
+            lines.append(f"  ... and {len(self.violations) - SHOWN} more")
+        return lines
+
+    def _promise_lines(self, strict: bool) -> list[str]:
+        tol = f"tolerance {self.rules.tolerance:g} s" if self.rules else ""
+        if not self.promise_breaks:
+            return [f"  promises: every promise kept (pick-up windows and detour limits, {tol})"]
+        kept = "n/a" if self.kept_share is None else f"{self.kept_share:.1%}"
+        effect = "failing the audit (--strict)" if strict else "not failing the audit without --strict"
+        lines = [
+            f"  promises broken by traffic: {self.count(Check.LATE_PICKUP)} late pick-up(s), "
+            f"{self.count(Check.DETOUR_OVER)} detour(s) over the limit ({tol}); kept share {kept}; "
+            f"{effect}; e.g."
+        ]
+        return lines + [f"    {v}" for v in self.promise_breaks[: SHOWN if strict else 5]]
 
 
 def audit_run(run_dir: Path) -> AuditReport:
+    """Audit the run folder ``run_dir``; a damaged folder raises RunFolderError."""
     run_dir = Path(run_dir)
-    for name in ("requests.csv", "vehicle_stops.csv", "config.resolved.yaml"):
-        if not (run_dir / name).is_file():
-            raise PrebookSumoError(f"{run_dir} is not a complete run folder: {name} is missing")
-    cfg = yaml.safe_load((run_dir / "config.resolved.yaml").read_text())
-    max_wait = float(cfg["service"]["max_wait"])
-    max_detour = float(cfg["service"]["max_detour"])
-    boarding = float(cfg["service"]["boarding_time"])
-    capacity = int(cfg["fleet"]["capacity"])
-    tol = TIME_STEPS * float(cfg["simulation"]["step_length"])
-    req = pd.read_csv(
-        run_dir / "requests.csv",
-        dtype={"id": str, "vehicle": str},
-        keep_default_na=False,
-        na_values=["", "nan", "NaN"],
+    settings = run_files.read_settings(run_dir / "config.resolved.yaml")
+    requests = run_files.read_requests(run_dir / "requests.csv")
+    stops = run_files.read_stop_log(run_dir / "vehicle_stops.csv")
+    interrupted = bool(run_files.read_kpis(run_dir / "kpis.json").get("interrupted", False))
+    odo_file, trip_file = run_dir / "vehicle_odometers.csv", run_dir / "tripinfo.xml"
+    odometers = run_files.read_odometers(odo_file) if odo_file.exists() else None
+    trip_km = None
+    if odometers is not None and trip_file.exists():
+        trip_km = run_files.tripinfo_km(trip_file, set(odometers) | set(stops["vehicle"]))
+    return audit_tables(
+        run_dir, requests, stops, settings, interrupted=interrupted, odometers=odometers, tripinfo_km=trip_km
     )
-    stops = read_stops(run_dir / "vehicle_stops.csv")
-    rep = AuditReport(run_dir)
-    v = rep.violations
 
-    # every request ends in exactly one status
+
+def audit_tables(
+    run_dir: Path,
+    requests: pd.DataFrame,
+    stops: pd.DataFrame,
+    settings: AuditSettings,
+    *,
+    interrupted: bool = False,
+    odometers: Mapping[str, float] | None = None,
+    tripinfo_km: float | None = None,
+) -> AuditReport:
+    """The audit over tables already read (columns and types as :mod:`run_files` gives
+    them); pure. ``tripinfo_km``: the fleet's km by SUMO's tripinfo, if known."""
+    rules = PromiseRules(settings.max_detour, settings.boarding_time, settings.step_length)
+    served = requests[requests["status"] == "served"]
+    findings = [
+        *_statuses(requests, settings, interrupted),
+        *_promises(requests, rules),
+        *_stop_log(requests, stops, settings.capacity),
+    ]
+    checked: dict[str, float] = {"requests": len(requests), "served": len(served), "stops": len(stops)}
+    if odometers is not None:
+        findings += _fleet_km(stops, odometers, tripinfo_km)
+        if tripinfo_km is not None:
+            checked["fleet_km_tripinfo"] = round(tripinfo_km, 3)
+    return AuditReport(run_dir, tuple(findings), checked, rules, judge(requests, rules).kept_share())
+
+
+def _statuses(req: pd.DataFrame, settings: AuditSettings, interrupted: bool) -> list[Finding]:
+    """Every request ends in exactly one status, with the times that status implies."""
+    out: list[Finding] = []
     dup = req["id"][req["id"].duplicated()].tolist()
     if dup:
-        v.append(f"request ids appear more than once: {dup[:5]}")
-    bad = req[~req["status"].isin(["served", "rejected", "unfinished"])]
-    for _, r in bad.iterrows():
-        v.append(f"request {r['id']} has status {r['status']!r}")
-    rep.checked["requests"] = len(req)
-
+        out.append(Finding(Check.TWO_STATES, f"request ids appear more than once: {dup[:5]}"))
+    for rid, status in req.loc[~req["status"].isin(STATUSES), ["id", "status"]].itertuples(index=False):
+        out.append(Finding(Check.TWO_STATES, f"request {rid} has status {status!r}"))
+    window = req["latest_pickup"] - req["earliest_pickup"]
+    for rid in req.loc[(window - settings.max_wait).abs() > ROUNDING, "id"].head(SHOWN):
+        out.append(Finding(Check.RECORD, f"request {rid}: latest_pickup - earliest_pickup != max_wait"))
     served = req[req["status"] == "served"]
-    for _, r in served.iterrows():
-        if math.isnan(r["pickup_time"]) or math.isnan(r["dropoff_time"]):
-            v.append(f"served request {r['id']} lacks pick-up or drop-off time")
-            continue
-        if r["pickup_time"] < r["earliest_pickup"] - 1e-6:
-            v.append(f"request {r['id']} picked up at {r['pickup_time']} before t_e {r['earliest_pickup']}")
-        if r["pickup_time"] > r["earliest_pickup"] + max_wait + tol:
-            rep.promise_breaks.append(
-                f"request {r['id']} picked up at {r['pickup_time']}, after t_e + max wait "
-                f"{r['earliest_pickup'] + max_wait} (+{tol:g} s tolerance)"
+    for r in served.itertuples(index=False):
+        if math.isnan(r.pickup_time) or math.isnan(r.dropoff_time):
+            out.append(Finding(Check.RECORD, f"served request {r.id} lacks pick-up or drop-off time"))
+        elif r.pickup_time < r.earliest_pickup - ROUNDING:
+            out.append(
+                Finding(
+                    Check.EARLY_PICKUP,
+                    f"request {r.id} picked up at {r.pickup_time:g} before t_e {r.earliest_pickup:g}",
+                )
             )
-        limit = (1 + max_detour) * r["direct_time"] + boarding + tol
-        if r["in_vehicle_time"] > limit:
-            rep.promise_breaks.append(
-                f"request {r['id']} rode {r['in_vehicle_time']:.1f} s > limit {limit:.1f} s "
-                f"(detour {r['detour_ratio']:.3f} > {max_detour}, tolerance {tol:g} s)"
-            )
-    rep.checked["served"] = len(served)
     unfinished = req[req["status"] == "unfinished"]
-    if len(unfinished) and not _interrupted(run_dir):
-        v.append(
-            f"{len(unfinished)} accepted or unanswered request(s) never finished, e.g. "
-            f"{unfinished['id'].head(5).tolist()} (raise simulation.drain?)"
+    if len(unfinished) and not interrupted:
+        out.append(
+            Finding(
+                Check.LOST,
+                f"{len(unfinished)} accepted or unanswered request(s) never finished, e.g. "
+                f"{unfinished['id'].head(5).tolist()} (raise simulation.drain?)",
+            )
         )
-    rejected = req[req["status"] == "rejected"]
-    if rejected["pickup_time"].notna().any():
-        v.append("a rejected request has a pick-up time")
+    if req.loc[req["status"] == "rejected", "pickup_time"].notna().any():
+        out.append(Finding(Check.TWO_STATES, "a rejected request has a pick-up time"))
+    return out
 
-    # the stop log: occupancy, boarding/alighting consistency
+
+def _promises(req: pd.DataFrame, rules: PromiseRules) -> list[Finding]:
+    """Promises broken by traffic, as :func:`judge` (and so kpis.json) sees them."""
+    j = judge(req, rules)
+    out: list[Finding] = []
+    tol = f"+{rules.tolerance:g} s tolerance"
+    for r in j.picked[j.late].itertuples(index=False):
+        out.append(
+            Finding(
+                Check.LATE_PICKUP,
+                f"request {r.id} picked up at {r.pickup_time:g}, after t_e + max wait "
+                f"{r.latest_pickup:g} ({tol})",
+            )
+        )
+    for r in j.picked[j.detour_over].itertuples(index=False):
+        limit = rules.max_ride(r.direct_time)
+        out.append(
+            Finding(
+                Check.DETOUR_OVER,
+                f"request {r.id} rode {r.in_vehicle_time:.1f} s > limit {limit:.1f} s "
+                f"(detour {r.detour_ratio:.3f} > {rules.max_detour:g}, {tol})",
+            )
+        )
+    return out
+
+
+def _stop_log(req: pd.DataFrame, stops: pd.DataFrame, capacity: int) -> list[Finding]:
+    """Occupancy, and boarding/alighting in the stop log consistent with the requests."""
+    out: list[Finding] = []
     boarded_at: dict[str, tuple[str, float, float]] = {}
     alighted_at: dict[str, tuple[str, float, float]] = {}
-    for vid, vs in stops.groupby("vehicle"):
+    for vid, vs in stops.groupby("vehicle", sort=True):
         occ = 0
-        for _, s in vs.sort_values(["arrival", "departure"]).iterrows():
-            b = [x for x in str(s["boarded"]).split(";") if x]
-            a = [x for x in str(s["alighted"]).split(";") if x]
+        for s in vs.sort_values(["arrival", "departure"]).itertuples(index=False):
+            b = [x for x in s.boarded.split(";") if x]
+            a = [x for x in s.alighted.split(";") if x]
             occ += len(b) - len(a)
-            if occ != int(s["occupancy_after"]):
-                v.append(f"vehicle {vid} at {s['arrival']}: occupancy {s['occupancy_after']} != log {occ}")
-                occ = int(s["occupancy_after"])
+            if occ != s.occupancy_after:
+                msg = f"vehicle {vid} at {s.arrival:g}: occupancy {s.occupancy_after} != log {occ}"
+                out.append(Finding(Check.OCCUPANCY, msg))
+                occ = s.occupancy_after
             if not 0 <= occ <= capacity:
-                v.append(f"vehicle {vid} at {s['arrival']}: occupancy {occ} outside 0..{capacity}")
-            for rid in b:
-                if rid in boarded_at:
-                    v.append(f"request {rid} boarded twice")
-                boarded_at[rid] = (str(vid), float(s["arrival"]), float(s["departure"]))
-            for rid in a:
-                if rid in alighted_at:
-                    v.append(f"request {rid} alighted twice")
-                alighted_at[rid] = (str(vid), float(s["arrival"]), float(s["departure"]))
-    rep.checked["stops"] = len(stops)
-    for _, r in served.iterrows():
-        rid = r["id"]
-        if rid not in boarded_at or rid not in alighted_at:
-            v.append(f"served request {rid} has no boarding or alighting stop")
+                msg = f"vehicle {vid} at {s.arrival:g}: occupancy {occ} outside 0..{capacity}"
+                out.append(Finding(Check.OCCUPANCY, msg))
+            for ids, seen, verb in ((b, boarded_at, "boarded"), (a, alighted_at, "alighted")):
+                for rid in ids:
+                    if rid in seen:
+                        out.append(Finding(Check.TWO_STATES, f"request {rid} {verb} twice"))
+                    seen[rid] = (str(vid), s.arrival, s.departure)
+    served = req[req["status"] == "served"]
+    for r in served.itertuples(index=False):
+        if r.id not in boarded_at or r.id not in alighted_at:
+            out.append(Finding(Check.LOST, f"served request {r.id} has no boarding or alighting stop"))
             continue
-        (vb, arr_b, dep_b), (va, arr_a, _) = boarded_at[rid], alighted_at[rid]
-        if vb != va or vb != r["vehicle"]:
-            v.append(f"request {rid}: boarded {vb}, alighted {va}, recorded vehicle {r['vehicle']}")
-        if not arr_b - 1e-6 <= r["pickup_time"] <= dep_b + 1e-6:
-            v.append(f"request {rid}: pick-up time {r['pickup_time']} outside its stop [{arr_b}, {dep_b}]")
+        (vb, arr_b, dep_b), (va, arr_a, _) = boarded_at[r.id], alighted_at[r.id]
+        if vb != va or vb != r.vehicle:
+            msg = f"request {r.id}: boarded {vb}, alighted {va}, recorded vehicle {r.vehicle}"
+            out.append(Finding(Check.STOP_LOG, msg))
+        if not arr_b - ROUNDING <= r.pickup_time <= dep_b + ROUNDING:
+            msg = f"request {r.id}: pick-up time {r.pickup_time:g} outside its stop [{arr_b:g}, {dep_b:g}]"
+            out.append(Finding(Check.STOP_LOG, msg))
         if arr_a < dep_b:
-            v.append(f"request {rid}: alighted before its boarding stop ended")
-    for rid in set(boarded_at) - set(served["id"]) - set(unfinished["id"]):
-        v.append(f"request {rid} boarded but is neither served nor unfinished")
+            out.append(Finding(Check.STOP_LOG, f"request {r.id}: alighted before its boarding stop ended"))
+    unfinished = set(req.loc[req["status"] == "unfinished", "id"])
+    for rid in sorted(set(boarded_at) - set(served["id"]) - unfinished):
+        out.append(Finding(Check.LOST, f"request {rid} boarded but is neither served nor unfinished"))
+    return out
 
-    # fleet km: SUMO's tripinfo vs our odometer readings vs the stop log
-    odo_file = run_dir / "vehicle_odometers.csv"
-    if odo_file.is_file():
-        odo = pd.read_csv(odo_file).set_index("vehicle")["odometer"].to_dict()
-        last = stops.groupby("vehicle")["odometer"].max().to_dict()
-        for vid, d in last.items():
-            if vid in odo and d > odo[vid] + ODOMETER_ROUNDING:
-                v.append(
-                    f"vehicle {vid}: stop log odometer {d:.1f} m beyond its final odometer {odo[vid]:.1f} m"
+
+def _fleet_km(
+    stops: pd.DataFrame, odometers: Mapping[str, float], tripinfo_km: float | None
+) -> list[Finding]:
+    """SUMO's tripinfo vs our odometer readings vs the stop log."""
+    out: list[Finding] = []
+    last = stops.groupby("vehicle")["odometer"].max().to_dict()
+    for vid, d in last.items():
+        if vid in odometers and d > odometers[vid] + ODOMETER_ROUNDING:
+            out.append(
+                Finding(
+                    Check.FLEET_KM,
+                    f"vehicle {vid}: stop log odometer {d:.1f} m beyond its final odometer "
+                    f"{odometers[vid]:.1f} m",
                 )
-        trip_km = _tripinfo_km(run_dir / "tripinfo.xml", set(odo) | set(stops["vehicle"].astype(str)))
-        if trip_km is not None:
-            ours = sum(odo.values()) / 1000
-            if abs(ours - trip_km) > ODOMETER_REL_TOL * max(trip_km, 1e-9):
-                v.append(f"fleet km: odometers {ours:.2f} km vs SUMO tripinfo {trip_km:.2f} km")
-            rep.checked["fleet_km_tripinfo"] = round(trip_km, 3)
-    return rep
-
-
-def _interrupted(run_dir: Path) -> bool:
-    import json
-
-    k = run_dir / "kpis.json"
-    return k.is_file() and bool(json.loads(k.read_text()).get("interrupted"))
-
-
-def _tripinfo_km(path: Path, fleet: set[str]) -> float | None:
-    """The fleet's km by SUMO's tripinfo (background cars in the same file are not ours)."""
-    if not path.is_file():
-        return None
-    total = 0.0
-    seen: dict[str, float] = defaultdict(float)
-    for _, el in ET.iterparse(path):
-        if el.tag == "tripinfo":
-            vid = el.get("id", "")
-            if vid in fleet:
-                seen[vid] = float(el.get("routeLength", 0) or 0)
-            el.clear()
-    total = sum(seen.values())
-    return total / 1000
+            )
+    if tripinfo_km is not None:
+        ours = sum(odometers.values()) / 1000
+        if abs(ours - tripinfo_km) > ODOMETER_REL_TOL * max(tripinfo_km, 1e-9):
+            msg = f"fleet km: odometers {ours:.2f} km vs SUMO tripinfo {tripinfo_km:.2f} km"
+            out.append(Finding(Check.FLEET_KM, msg))
+    return out

@@ -1,19 +1,22 @@
-"""KPIs: pure functions over a run's tables (requests.csv, vehicle_stops.csv) and
-SUMO's odometers / edgeData. No simulation state: a finished run folder is enough, so
-the same code serves runs of our operator and of SUMO's own dispatchers.
+"""KPIs: pure functions over a run's tables (requests, stops), SUMO's odometers and
+edgeData. No simulation state: a finished run folder is enough, so the same code serves
+runs of our operator and of SUMO's own dispatchers.
 
-Definitions (all in ``kpis.json``):
+:func:`compute` gives typed :class:`~prebook_sumo.results.kpi_types.Kpis`;
+``kpis.to_json()`` is ``kpis.json``. Definitions:
 
 * wait = pick-up time - earliest pick-up; detour = (in-vehicle time - boarding) /
-  direct time - 1 (the promise is detour <= max_detour);
+  direct time - 1;
 * fleet km from SUMO's odometers; empty/occupied km split by the occupancy after each
   stop between consecutive stops;
 * relative saved distance = (sum of direct km of served - fleet km) / sum of direct km;
 * objective (realized) = c_dis * fleet km + c_vot * sum(drop-off - t_e) - P * |served| [€];
 * break-even fare f_be [€/km] from C_v * |V| * (simulated days) + c_d * fleet km =
   f_be * sum of direct km of served (C_v = 25 €/vehicle/day, c_d = 0.25 €/km);
-* promises kept = share of accepted customers picked up within [t_e, t_e + max_wait]
-  (one SUMO step of tolerance); lateness = how far beyond;
+* promises: judged by :func:`prebook_sumo.results.promises.judge`, the same judgement
+  the audit uses (tolerance: two SUMO steps of ``step_length``). ``kept_share`` = share
+  of picked-up customers picked up within [t_e, t_e + max_wait] and riding within the
+  detour limit; lateness = how far beyond the window the late ones were;
 * ETA error = (realized - planned arrival) / (planned arrival - plan time) at every
   stop, planned at the last plan update before the arrival.
 """
@@ -22,6 +25,7 @@ from __future__ import annotations
 
 import math
 import xml.etree.ElementTree as ET
+from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -30,14 +34,36 @@ import numpy as np
 import pandas as pd
 
 from prebook_sumo.model import ServiceParams
+from prebook_sumo.results.kpi_types import (
+    BackgroundTrips,
+    BusyEdge,
+    EdgeTraffic,
+    EtaError,
+    FleetKm,
+    FleetKpis,
+    KindKpis,
+    KindPromises,
+    Kpis,
+    PerKind,
+    PromiseKpis,
+    Stats,
+    Traffic,
+    WallSeconds,
+    plain,
+)
+from prebook_sumo.results.promises import PromiseRules, judge
 
 VEHICLE_COST_PER_DAY = 25.0
 DISTANCE_COST_PER_KM = 0.25
-STEP_TOLERANCE = 1.0
+ETA_MIN_HORIZON = 1.0  # s: stops planned less than this ahead say nothing about the ETA
+KINDS = ("on_demand", "prebooked")
 
 
 @dataclass(frozen=True)
 class RunInfo:
+    """What the KPIs need to know about the run beyond its tables. ``step_length`` [s]
+    sets the promise tolerance (pass ``cfg.simulation.step_length``)."""
+
     fleet_size: int
     start: float
     end: float
@@ -50,21 +76,32 @@ class RunInfo:
     suboptimal_batches: int = 0
     push_errors: int = 0
     interrupted: bool = False
+    step_length: float = 1.0
 
 
-def _stats(values: pd.Series) -> dict[str, float | None]:
+def _stats(values: pd.Series) -> Stats:
     v = values.dropna().to_numpy(dtype=float)
     if not len(v):
-        return {"mean": None, "median": None, "p90": None, "max": None}
-    return {
-        "mean": float(np.mean(v)),
-        "median": float(np.median(v)),
-        "p90": float(np.percentile(v, 90)),
-        "max": float(np.max(v)),
-    }
+        return Stats()
+    return Stats(
+        mean=float(np.mean(v)),
+        median=float(np.median(v)),
+        p90=float(np.percentile(v, 90)),
+        max=float(np.max(v)),
+    )
 
 
-def distance_split(stops: pd.DataFrame, odometers: dict[str, float]) -> dict[str, float]:
+def _finite(x: float) -> float | None:
+    return x if math.isfinite(x) else None
+
+
+def distance_split(stops: pd.DataFrame, odometers: Mapping[str, float]) -> dict[str, float]:
+    """Fleet km total, empty and occupied, from the odometer at every stop arrival."""
+    km = fleet_km(stops, odometers)
+    return {"total": km.total, "empty": km.empty, "occupied": km.occupied}
+
+
+def fleet_km(stops: pd.DataFrame, odometers: Mapping[str, float]) -> FleetKm:
     """Fleet km total, empty and occupied, from the odometer at every stop arrival."""
     empty = occupied = 0.0
     for vid, total in odometers.items():
@@ -82,10 +119,10 @@ def distance_split(stops: pd.DataFrame, odometers: dict[str, float]) -> dict[str
             occupied += seg
         else:
             empty += seg
-    return {"total": (empty + occupied) / 1000, "empty": empty / 1000, "occupied": occupied / 1000}
+    return FleetKm(total=(empty + occupied) / 1000, empty=empty / 1000, occupied=occupied / 1000)
 
 
-def edge_traffic(edgedata: Path, top: int = 10) -> dict[str, Any]:
+def read_edge_traffic(edgedata: Path, top: int = 10) -> EdgeTraffic:
     """All vehicles' km on the network and the busiest edges (by vehicles entered) from
     SUMO's edgeData."""
     entered: dict[str, float] = {}  # junction-internal lanes are folded out of the ranking
@@ -101,10 +138,15 @@ def edge_traffic(edgedata: Path, top: int = 10) -> dict[str, Any]:
                 vkm += float(el.get("speed", 0) or 0) * float(el.get("sampledSeconds", 0) or 0) / 1000
             el.clear()
     busiest = sorted(entered.items(), key=lambda kv: -kv[1])[:top]
-    return {"all_vehicles_km": vkm, "busiest_edges": [{"edge": e, "entered": n} for e, n in busiest]}
+    return EdgeTraffic(vkm, tuple(BusyEdge(e, n) for e, n in busiest))
 
 
-def background_trips(tripinfo: Path, fleet: set[str]) -> dict[str, Any]:
+def edge_traffic(edgedata: Path, top: int = 10) -> dict[str, Any]:
+    """:func:`read_edge_traffic` as a plain dict."""
+    return dict(plain(read_edge_traffic(edgedata, top)))
+
+
+def read_background_trips(tripinfo: Path, fleet: set[str]) -> BackgroundTrips:
     """What the cars that are not ours did, from SUMO's tripinfo (unfinished ones are
     written with ``arrival`` -1 at the end of the run)."""
     n = done = 0
@@ -121,14 +163,134 @@ def background_trips(tripinfo: Path, fleet: set[str]) -> dict[str, Any]:
             el.clear()
         elif el.tag == "tripinfo":
             el.clear()
-    return {
-        "inserted": n,
-        "arrived": done,
-        "km": km,
-        "mean_duration_s": duration / done if done else None,
-        "mean_time_loss_s": time_loss / done if done else None,
-        "mean_depart_delay_s": depart_delay / n if n else None,
-    }
+    return BackgroundTrips(
+        inserted=n,
+        arrived=done,
+        km=km,
+        mean_duration_s=duration / done if done else None,
+        mean_time_loss_s=time_loss / done if done else None,
+        mean_depart_delay_s=depart_delay / n if n else None,
+    )
+
+
+def background_trips(tripinfo: Path, fleet: set[str]) -> dict[str, Any]:
+    """:func:`read_background_trips` as a plain dict (the ``background_trips`` section)."""
+    return dict(plain(read_background_trips(tripinfo, fleet)))
+
+
+def compute(
+    requests: pd.DataFrame,
+    stops: pd.DataFrame,
+    odometers: Mapping[str, float],
+    params: ServiceParams,
+    info: RunInfo,
+    *,
+    traffic: EdgeTraffic | None = None,
+) -> Kpis:
+    """All KPIs of a run from its tables (the columns of ``requests.csv`` and
+    ``vehicle_stops.csv``, with the values as written there), the final odometers [m]
+    and, if SUMO wrote edgeData, its :func:`read_edge_traffic`. Pure."""
+    status = requests["status"]
+    served = requests[status == "served"]
+    km = fleet_km(stops, odometers)
+    direct_km = float(served["direct_distance"].sum()) / 1000
+    lateness_sum = float((served["dropoff_time"] - served["earliest_pickup"]).sum())
+    days = (info.end - info.start) / 86400
+    return Kpis(
+        requests=len(requests),
+        served=len(served),
+        rejected=int((status == "rejected").sum()),
+        unfinished=int((status == "unfinished").sum()),
+        by_kind=PerKind(*(_kind_kpis(requests[requests["kind"] == kind]) for kind in KINDS)),
+        wait=_stats(served["wait"]),
+        detour=_stats(served["detour_ratio"]),
+        fleet_km=km,
+        direct_km_served=direct_km,
+        relative_saved_distance=(direct_km - km.total) / direct_km if direct_km > 0 else None,
+        objective_eur=_finite(
+            params.c_dis_per_km * km.total + params.c_vot_per_s * lateness_sum - params.penalty * len(served)
+        ),
+        break_even_fare_eur_per_km=(
+            (VEHICLE_COST_PER_DAY * info.fleet_size * days + DISTANCE_COST_PER_KM * km.total) / direct_km
+            if direct_km > 0
+            else None
+        ),
+        promises=promise_kpis(requests, PromiseRules.of(params, info.step_length)),
+        eta_error=eta_error(stops),
+        fleet=FleetKpis(
+            size=info.fleet_size,
+            teleports=info.teleports,
+            sumo_plan_refusals=info.push_errors,
+            repositionings=info.repositionings,
+        ),
+        wall_seconds=_wall_seconds(info),
+        traffic=_traffic(traffic, km) if traffic is not None else None,
+        interrupted=info.interrupted,
+    )
+
+
+def _kind_kpis(k: pd.DataFrame) -> KindKpis:
+    ks = k[k["status"] == "served"]
+    return KindKpis(
+        requests=len(k),
+        served=int((k["status"] == "served").sum()),
+        rejected=int((k["status"] == "rejected").sum()),
+        unfinished=int((k["status"] == "unfinished").sum()),
+        service_rate=float((k["status"] == "served").mean()) if len(k) else None,
+        wait=_stats(ks["wait"]),
+        detour=_stats(ks["detour_ratio"]),
+    )
+
+
+def promise_kpis(requests: pd.DataFrame, rules: PromiseRules) -> PromiseKpis:
+    """The ``promises`` section, from the judgement the audit uses too."""
+    j = judge(requests, rules)
+    kinds = j.picked["kind"]
+    return PromiseKpis(
+        picked_up=len(j.picked),
+        kept_share=j.kept_share(),
+        late_pickups=int(j.late.sum()),
+        lateness=_stats(j.lateness[j.late]),
+        detour_violations=int(j.detour_over.sum()),
+        by_kind=PerKind(*(KindPromises(int((kinds == kind).sum()), j.kept_share(kind)) for kind in KINDS)),
+    )
+
+
+def eta_error(stops: pd.DataFrame) -> EtaError:
+    planned = stops.dropna(subset=["planned_arrival", "plan_time"])
+    horizon = planned["planned_arrival"] - planned["plan_time"]
+    ok = horizon > ETA_MIN_HORIZON
+    rel = (planned["arrival"][ok] - planned["planned_arrival"][ok]) / horizon[ok]
+    return EtaError(
+        stops=int(ok.sum()),
+        relative_median=float(rel.median()) if len(rel) else None,
+        relative_abs_median=float(rel.abs().median()) if len(rel) else None,
+        relative_abs_p90=float(rel.abs().quantile(0.9)) if len(rel) else None,
+        seconds_median=(
+            float((planned["arrival"] - planned["planned_arrival"]).median()) if len(planned) else None
+        ),
+    )
+
+
+def _wall_seconds(info: RunInfo) -> WallSeconds:
+    hours = (info.end - info.start) / 3600
+    return WallSeconds(
+        total=_finite(info.wall_seconds),
+        sumo=_finite(info.sumo_seconds),
+        operator=_finite(info.operator_seconds),
+        per_simulated_hour=_finite(info.wall_seconds / hours) if hours > 0 else None,
+        operator_batches=info.batches,
+        suboptimal_batches=info.suboptimal_batches,
+    )
+
+
+def _traffic(edges: EdgeTraffic, km: FleetKm) -> Traffic:
+    return Traffic(
+        all_vehicles_km=edges.all_vehicles_km,
+        busiest_edges=edges.busiest_edges,
+        fleet_share_of_vkt=km.total / edges.all_vehicles_km if edges.all_vehicles_km > 0 else None,
+        background_km=max(0.0, edges.all_vehicles_km - km.total),
+    )
 
 
 def compute_kpis(
@@ -140,114 +302,7 @@ def compute_kpis(
     *,
     edgedata: Path | None = None,
 ) -> dict[str, Any]:
-    out: dict[str, Any] = {}
-    served = requests[requests["status"] == "served"]
-    by_kind: dict[str, Any] = {}
-    for kind in ("on_demand", "prebooked"):
-        k = requests[requests["kind"] == kind]
-        ks = k[k["status"] == "served"]
-        by_kind[kind] = {
-            "requests": len(k),
-            "served": int((k["status"] == "served").sum()),
-            "rejected": int((k["status"] == "rejected").sum()),
-            "unfinished": int((k["status"] == "unfinished").sum()),
-            "service_rate": float((k["status"] == "served").mean()) if len(k) else None,
-            "wait_s": _stats(ks["wait"]),
-            "detour": _stats(ks["detour_ratio"]),
-        }
-    out["requests"] = len(requests)
-    out["served"] = len(served)
-    out["rejected"] = int((requests["status"] == "rejected").sum())
-    out["unfinished"] = int((requests["status"] == "unfinished").sum())
-    out["by_kind"] = by_kind
-    out["wait_s"] = _stats(served["wait"])
-    out["detour"] = _stats(served["detour_ratio"])
-
-    km = distance_split(stops, odometers)
-    direct_km = float(served["direct_distance"].sum()) / 1000
-    out["fleet_km"] = km
-    out["direct_km_served"] = direct_km
-    out["relative_saved_distance"] = (direct_km - km["total"]) / direct_km if direct_km > 0 else None
-    lateness_sum = float((served["dropoff_time"] - served["earliest_pickup"]).sum())
-    out["objective_eur"] = (
-        params.c_dis_per_km * km["total"] + params.c_vot_per_s * lateness_sum - params.penalty * len(served)
-    )
-    days = (info.end - info.start) / 86400
-    out["break_even_fare_eur_per_km"] = (
-        (VEHICLE_COST_PER_DAY * info.fleet_size * days + DISTANCE_COST_PER_KM * km["total"]) / direct_km
-        if direct_km > 0
-        else None
-    )
-
-    picked = requests[requests["pickup_time"].notna()]
-    late = picked["pickup_time"] - picked["latest_pickup"]
-    early = picked["earliest_pickup"] - picked["pickup_time"]
-    kept = (late <= STEP_TOLERANCE) & (early <= 1e-6)
-    out["promises"] = {
-        "picked_up": len(picked),
-        "kept_share": float(kept.mean()) if len(picked) else None,
-        "late_pickups": int((late > STEP_TOLERANCE).sum()),
-        "lateness_s": _stats(late[late > STEP_TOLERANCE]),
-        "detour_violations": int((served["detour_ratio"] > params.max_detour + 1e-6).sum()),
-        "by_kind": {
-            kind: {
-                "picked_up": int((picked["kind"] == kind).sum()),
-                "kept_share": float(kept[picked["kind"] == kind].mean())
-                if (picked["kind"] == kind).any()
-                else None,
-            }
-            for kind in ("on_demand", "prebooked")
-        },
-    }
-
-    planned = stops.dropna(subset=["planned_arrival", "plan_time"])
-    horizon = planned["planned_arrival"] - planned["plan_time"]
-    ok = horizon > 1.0
-    rel = (planned["arrival"][ok] - planned["planned_arrival"][ok]) / horizon[ok]
-    out["eta_error"] = {
-        "stops": int(ok.sum()),
-        "relative_median": float(rel.median()) if len(rel) else None,
-        "relative_abs_median": float(rel.abs().median()) if len(rel) else None,
-        "relative_abs_p90": float(rel.abs().quantile(0.9)) if len(rel) else None,
-        "seconds_median": float((planned["arrival"] - planned["planned_arrival"]).median())
-        if len(planned)
-        else None,
-    }
-    out["fleet"] = {
-        "size": info.fleet_size,
-        "teleports": info.teleports,
-        "sumo_plan_refusals": info.push_errors,
-        "repositionings": info.repositionings,
-    }
-    hours = (info.end - info.start) / 3600
-    out["wall_seconds"] = {
-        "total": info.wall_seconds,
-        "sumo": info.sumo_seconds,
-        "operator": info.operator_seconds,
-        "per_simulated_hour": info.wall_seconds / hours if hours > 0 else None,
-        "operator_batches": info.batches,
-        # batches whose solver stopped at its time limit: their result can depend on load
-        "suboptimal_batches": info.suboptimal_batches,
-    }
-    if edgedata is not None:
-        traffic = edge_traffic(edgedata)
-        traffic["fleet_share_of_vkt"] = (
-            km["total"] / traffic["all_vehicles_km"] if traffic["all_vehicles_km"] > 0 else None
-        )
-        # everything that is not the fleet: background traffic (0 without it)
-        traffic["background_km"] = max(0.0, traffic["all_vehicles_km"] - km["total"])
-        out["traffic"] = traffic
-    out["interrupted"] = info.interrupted
-    return _clean(out)
-
-
-def _clean(o: Any) -> Any:
-    if isinstance(o, dict):
-        return {k: _clean(v) for k, v in o.items()}
-    if isinstance(o, list):
-        return [_clean(v) for v in o]
-    if isinstance(o, float) and not math.isfinite(o):
-        return None
-    if isinstance(o, np.generic):
-        return _clean(o.item())
-    return o
+    """:func:`compute` as the plain ``kpis.json`` dict, reading ``edgedata`` if given
+    (the entry point of :class:`~prebook_sumo.results.writers.RunOutputs` today)."""
+    traffic = read_edge_traffic(edgedata) if edgedata is not None else None
+    return compute(requests, stops, odometers, params, info, traffic=traffic).to_dict()

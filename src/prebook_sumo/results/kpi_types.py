@@ -1,0 +1,246 @@
+"""Typed KPIs: one frozen dataclass per group of ``kpis.json``.
+
+Attributes carry Python names (``kpis.by_kind.on_demand.wait.median``); each field's
+``json`` metadata gives its key in ``kpis.json`` where the two differ (``wait`` →
+``wait_s``). :meth:`Kpis.to_dict` walks the dataclasses in field order and gives exactly
+the structure ``kpis.json`` always had (non-finite numbers become ``null``), so files
+written before and after the typed KPIs compare equal. :class:`Kpis` is also a read-only
+``Mapping`` over that dict, for code that still indexes KPIs by strings.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+from collections.abc import Iterator, Mapping
+from dataclasses import dataclass, field
+from functools import cached_property
+from typing import Any, Generic, TypeVar, cast
+
+import numpy as np
+
+T = TypeVar("T")
+
+
+def _key(name: str) -> dict[str, str]:
+    return {"json": name}
+
+
+@dataclass(frozen=True)
+class Stats:
+    """Mean, median, 90th percentile and maximum (None when there is no value)."""
+
+    mean: float | None = None
+    median: float | None = None
+    p90: float | None = None
+    max: float | None = None
+
+
+@dataclass(frozen=True)
+class PerKind(Generic[T]):
+    """One value per request kind (the ``by_kind`` sections)."""
+
+    on_demand: T
+    prebooked: T
+
+    def of(self, kind: str) -> T:
+        """The value of ``kind`` ("on_demand" or "prebooked")."""
+        if kind not in ("on_demand", "prebooked"):
+            raise KeyError(kind)
+        return getattr(self, kind)  # type: ignore[no-any-return]
+
+
+@dataclass(frozen=True)
+class KindKpis:
+    """Counts, wait [s] and detour (ratio) of one kind of request."""
+
+    requests: int
+    served: int
+    rejected: int
+    unfinished: int
+    service_rate: float | None
+    wait: Stats = field(metadata=_key("wait_s"))
+    detour: Stats
+
+
+@dataclass(frozen=True)
+class FleetKm:
+    """Fleet km from SUMO's odometers; empty/occupied split by the occupancy after each stop."""
+
+    total: float
+    empty: float
+    occupied: float
+
+
+@dataclass(frozen=True)
+class KindPromises:
+    picked_up: int
+    kept_share: float | None
+
+
+@dataclass(frozen=True)
+class PromiseKpis:
+    """Promises as judged by :func:`prebook_sumo.results.promises.judge` (the audit's
+    judgement too). ``kept_share``: share of picked-up customers picked up in their
+    window *and* (once dropped off) within their detour limit; ``lateness``: seconds
+    beyond the latest pick-up of the late ones."""
+
+    picked_up: int
+    kept_share: float | None
+    late_pickups: int
+    lateness: Stats = field(metadata=_key("lateness_s"))
+    detour_violations: int
+    by_kind: PerKind[KindPromises]
+
+
+@dataclass(frozen=True)
+class EtaError:
+    """Realized vs planned stop arrival, relative to the planning horizon."""
+
+    stops: int
+    relative_median: float | None
+    relative_abs_median: float | None
+    relative_abs_p90: float | None
+    seconds_median: float | None
+
+
+@dataclass(frozen=True)
+class FleetKpis:
+    size: int
+    teleports: int
+    sumo_plan_refusals: int
+    repositionings: int
+
+
+@dataclass(frozen=True)
+class WallSeconds:
+    """Wall-clock times (not part of the golden comparison: they depend on the machine)."""
+
+    total: float | None
+    sumo: float | None
+    operator: float | None
+    per_simulated_hour: float | None
+    operator_batches: int
+    # batches whose solver stopped at its time limit: their result can depend on load
+    suboptimal_batches: int
+
+
+@dataclass(frozen=True)
+class BusyEdge:
+    edge: str
+    entered: float
+
+
+@dataclass(frozen=True)
+class EdgeTraffic:
+    """What SUMO's edgeData says about all vehicles: km driven and the busiest edges."""
+
+    all_vehicles_km: float
+    busiest_edges: tuple[BusyEdge, ...]
+
+
+@dataclass(frozen=True)
+class Traffic:
+    """:class:`EdgeTraffic` plus the fleet's share of it."""
+
+    all_vehicles_km: float
+    busiest_edges: tuple[BusyEdge, ...]
+    fleet_share_of_vkt: float | None
+    # everything that is not the fleet: background traffic (0 without it)
+    background_km: float
+
+
+@dataclass(frozen=True)
+class BackgroundTrips:
+    """What the cars that are not ours did, from SUMO's tripinfo."""
+
+    inserted: int
+    arrived: int
+    km: float
+    mean_duration_s: float | None
+    mean_time_loss_s: float | None
+    mean_depart_delay_s: float | None
+
+
+@dataclass(frozen=True, eq=True)
+class Kpis(Mapping[str, Any]):
+    """All KPIs of one run. ``sections``: further top-level sections the loop adds
+    (``live_travel_times``, ``background_demand``) as plain JSON values, written after
+    ``interrupted``; ``background_trips`` last, when the run had background traffic."""
+
+    requests: int
+    served: int
+    rejected: int
+    unfinished: int
+    by_kind: PerKind[KindKpis]
+    wait: Stats = field(metadata=_key("wait_s"))
+    detour: Stats
+    fleet_km: FleetKm
+    direct_km_served: float
+    relative_saved_distance: float | None
+    objective_eur: float | None
+    break_even_fare_eur_per_km: float | None
+    promises: PromiseKpis
+    eta_error: EtaError
+    fleet: FleetKpis
+    wall_seconds: WallSeconds
+    traffic: Traffic | None = field(default=None, metadata={"omit_none": True})
+    interrupted: bool = False
+    sections: Mapping[str, Any] = field(default_factory=dict, metadata={"flatten": True}, compare=False)
+    background_trips: BackgroundTrips | None = field(default=None, metadata={"omit_none": True})
+
+    __hash__ = None  # type: ignore[assignment]  # holds a mapping
+
+    def with_sections(self, **sections: Any) -> Kpis:
+        """A copy with further top-level sections (JSON-ready values) appended."""
+        return dataclasses.replace(self, sections={**self.sections, **sections})
+
+    def with_background_trips(self, trips: BackgroundTrips | None) -> Kpis:
+        return dataclasses.replace(self, background_trips=trips)
+
+    def to_dict(self) -> dict[str, Any]:
+        """``kpis.json`` as a dict (a fresh copy: changing it does not change the KPIs)."""
+        return json.loads(json.dumps(self._dict))
+
+    def to_json(self, *, indent: int | None = 2) -> str:
+        """The text of ``kpis.json``."""
+        return json.dumps(self._dict, indent=indent, allow_nan=False)
+
+    @cached_property
+    def _dict(self) -> dict[str, Any]:
+        return cast(dict[str, Any], plain(self))
+
+    # read-only Mapping over the dict view
+    def __getitem__(self, key: str) -> Any:
+        return self._dict[key]
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self._dict)
+
+    def __len__(self) -> int:
+        return len(self._dict)
+
+
+def plain(obj: Any) -> Any:
+    """A JSON-ready copy of ``obj``: dataclasses → dicts keyed by their ``json`` names
+    (``flatten`` mappings merged into their parent, ``omit_none`` fields left out when
+    None), tuples → lists, numpy scalars → Python, NaN/inf → None."""
+    if dataclasses.is_dataclass(obj) and not isinstance(obj, type):
+        out: dict[str, Any] = {}
+        for f in dataclasses.fields(obj):
+            value = getattr(obj, f.name)
+            if f.metadata.get("flatten"):
+                out.update({str(k): plain(v) for k, v in value.items()})
+            elif value is not None or not f.metadata.get("omit_none"):
+                out[f.metadata.get("json", f.name)] = plain(value)
+        return out
+    if isinstance(obj, Mapping):
+        return {str(k): plain(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [plain(v) for v in obj]
+    if isinstance(obj, np.generic):
+        return plain(obj.item())
+    if isinstance(obj, float) and not math.isfinite(obj):
+        return None
+    return obj
