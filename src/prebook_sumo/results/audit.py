@@ -29,7 +29,7 @@ from pathlib import Path
 import pandas as pd
 
 from prebook_sumo.results import run_files
-from prebook_sumo.results.promises import ROUNDING, PromiseRules, judge
+from prebook_sumo.results.promises import ROUNDING, TOLERANCE_STEPS, PromiseRules, judge
 from prebook_sumo.results.run_files import AuditSettings
 
 ODOMETER_REL_TOL = 0.01
@@ -59,8 +59,11 @@ class Check(Enum):
 
 @dataclass(frozen=True)
 class Finding:
+    """One finding; ``subject``: the request (or vehicle) it is about, "" for several."""
+
     check: Check
     message: str
+    subject: str = ""
 
 
 @dataclass(frozen=True)
@@ -119,7 +122,11 @@ class AuditReport:
         return lines
 
     def _promise_lines(self, strict: bool) -> list[str]:
-        tol = f"tolerance {self.rules.tolerance:g} s" if self.rules else ""
+        tol = (
+            f"tolerance {self.rules.tolerance:g} s = {TOLERANCE_STEPS} steps of {self.rules.step_length:g} s"
+            if self.rules
+            else "tolerance unknown"
+        )
         if not self.promise_breaks:
             return [f"  promises: every promise kept (pick-up windows and detour limits, {tol})"]
         kept = "n/a" if self.kept_share is None else f"{self.kept_share:.1%}"
@@ -183,19 +190,20 @@ def _statuses(req: pd.DataFrame, settings: AuditSettings, interrupted: bool) -> 
     if dup:
         out.append(Finding(Check.TWO_STATES, f"request ids appear more than once: {dup[:5]}"))
     for rid, status in req.loc[~req["status"].isin(STATUSES), ["id", "status"]].itertuples(index=False):
-        out.append(Finding(Check.TWO_STATES, f"request {rid} has status {status!r}"))
+        out.append(Finding(Check.TWO_STATES, f"request {rid} has status {status!r}", rid))
     window = req["latest_pickup"] - req["earliest_pickup"]
     for rid in req.loc[(window - settings.max_wait).abs() > ROUNDING, "id"].head(SHOWN):
-        out.append(Finding(Check.RECORD, f"request {rid}: latest_pickup - earliest_pickup != max_wait"))
+        out.append(Finding(Check.RECORD, f"request {rid}: latest_pickup - earliest_pickup != max_wait", rid))
     served = req[req["status"] == "served"]
     for r in served.itertuples(index=False):
         if math.isnan(r.pickup_time) or math.isnan(r.dropoff_time):
-            out.append(Finding(Check.RECORD, f"served request {r.id} lacks pick-up or drop-off time"))
+            out.append(Finding(Check.RECORD, f"served request {r.id} lacks pick-up or drop-off time", r.id))
         elif r.pickup_time < r.earliest_pickup - ROUNDING:
             out.append(
                 Finding(
                     Check.EARLY_PICKUP,
                     f"request {r.id} picked up at {r.pickup_time:g} before t_e {r.earliest_pickup:g}",
+                    r.id,
                 )
             )
     unfinished = req[req["status"] == "unfinished"]
@@ -223,6 +231,7 @@ def _promises(req: pd.DataFrame, rules: PromiseRules) -> list[Finding]:
                 Check.LATE_PICKUP,
                 f"request {r.id} picked up at {r.pickup_time:g}, after t_e + max wait "
                 f"{r.latest_pickup:g} ({tol})",
+                r.id,
             )
         )
     for r in j.picked[j.detour_over].itertuples(index=False):
@@ -232,6 +241,7 @@ def _promises(req: pd.DataFrame, rules: PromiseRules) -> list[Finding]:
                 Check.DETOUR_OVER,
                 f"request {r.id} rode {r.in_vehicle_time:.1f} s > limit {limit:.1f} s "
                 f"(detour {r.detour_ratio:.3f} > {rules.max_detour:g}, {tol})",
+                r.id,
             )
         )
     return out
@@ -250,33 +260,35 @@ def _stop_log(req: pd.DataFrame, stops: pd.DataFrame, capacity: int) -> list[Fin
             occ += len(b) - len(a)
             if occ != s.occupancy_after:
                 msg = f"vehicle {vid} at {s.arrival:g}: occupancy {s.occupancy_after} != log {occ}"
-                out.append(Finding(Check.OCCUPANCY, msg))
+                out.append(Finding(Check.OCCUPANCY, msg, str(vid)))
                 occ = s.occupancy_after
             if not 0 <= occ <= capacity:
                 msg = f"vehicle {vid} at {s.arrival:g}: occupancy {occ} outside 0..{capacity}"
-                out.append(Finding(Check.OCCUPANCY, msg))
+                out.append(Finding(Check.OCCUPANCY, msg, str(vid)))
             for ids, seen, verb in ((b, boarded_at, "boarded"), (a, alighted_at, "alighted")):
                 for rid in ids:
                     if rid in seen:
-                        out.append(Finding(Check.TWO_STATES, f"request {rid} {verb} twice"))
+                        out.append(Finding(Check.TWO_STATES, f"request {rid} {verb} twice", rid))
                     seen[rid] = (str(vid), s.arrival, s.departure)
     served = req[req["status"] == "served"]
     for r in served.itertuples(index=False):
         if r.id not in boarded_at or r.id not in alighted_at:
-            out.append(Finding(Check.LOST, f"served request {r.id} has no boarding or alighting stop"))
+            out.append(Finding(Check.LOST, f"served request {r.id} has no boarding or alighting stop", r.id))
             continue
         (vb, arr_b, dep_b), (va, arr_a, _) = boarded_at[r.id], alighted_at[r.id]
         if vb != va or vb != r.vehicle:
             msg = f"request {r.id}: boarded {vb}, alighted {va}, recorded vehicle {r.vehicle}"
-            out.append(Finding(Check.STOP_LOG, msg))
+            out.append(Finding(Check.STOP_LOG, msg, r.id))
         if not arr_b - ROUNDING <= r.pickup_time <= dep_b + ROUNDING:
             msg = f"request {r.id}: pick-up time {r.pickup_time:g} outside its stop [{arr_b:g}, {dep_b:g}]"
-            out.append(Finding(Check.STOP_LOG, msg))
+            out.append(Finding(Check.STOP_LOG, msg, r.id))
         if arr_a < dep_b:
-            out.append(Finding(Check.STOP_LOG, f"request {r.id}: alighted before its boarding stop ended"))
+            out.append(
+                Finding(Check.STOP_LOG, f"request {r.id}: alighted before its boarding stop ended", r.id)
+            )
     unfinished = set(req.loc[req["status"] == "unfinished", "id"])
     for rid in sorted(set(boarded_at) - set(served["id"]) - unfinished):
-        out.append(Finding(Check.LOST, f"request {rid} boarded but is neither served nor unfinished"))
+        out.append(Finding(Check.LOST, f"request {rid} boarded but is neither served nor unfinished", rid))
     return out
 
 

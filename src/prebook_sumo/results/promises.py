@@ -10,7 +10,8 @@ released from its previous stop at the first step boundary after its service end
 its arrival at the next stop is seen at the end of the step in which it happens. Each
 time measured in SUMO can therefore be up to two steps behind the continuous time the
 planner promised, and that is the tolerance (:data:`TOLERANCE_STEPS`); a pick-up before
-``t_e`` is never allowed (the loop waits for ``t_e``), beyond rounding.
+``t_e`` is never allowed (the loop waits for ``t_e``). Every comparison allows
+:data:`ROUNDING` for the decimals of the tables.
 """
 
 from __future__ import annotations
@@ -103,8 +104,8 @@ def judge(requests: pd.DataFrame, rules: PromiseRules) -> Judgement:
     pickup = picked["pickup_time"].astype(float)
     lateness = pickup - picked["latest_pickup"].astype(float)
     early = (picked["earliest_pickup"].astype(float) - pickup) > ROUNDING
-    late = lateness > rules.tolerance
+    late = lateness > rules.tolerance + ROUNDING
     ride = picked["in_vehicle_time"].astype(float)
-    limit = rules.max_ride(picked["direct_time"].astype(float)) + rules.tolerance
+    limit = rules.max_ride(picked["direct_time"].astype(float)) + rules.tolerance + ROUNDING
     detour_over = ride > limit  # NaN (not alighted yet) compares False
     return Judgement(picked, lateness, early, late, detour_over, rules)

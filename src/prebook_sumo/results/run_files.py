@@ -65,7 +65,7 @@ class AuditSettings:
 def require(path: Path) -> Path:
     """``path`` if it is a non-empty file, else a RunFolderError saying which it is not."""
     if not path.is_file():
-        raise RunFolderError(f"{path}: missing; {path.parent} is not a complete run folder")
+        raise RunFolderError(f"{path}: missing (the folder is not a complete run folder)")
     if path.stat().st_size == 0:
         raise RunFolderError(f"{path}: empty file (0 bytes); the run did not finish writing it")
     return path
@@ -148,7 +148,7 @@ def read_kpis(path: Path) -> dict[str, Any]:
     if not isinstance(kpis, dict):
         raise RunFolderError(f"{path}: expected a JSON object, found {type(kpis).__name__}")
     if not isinstance(kpis.get("interrupted", False), bool):
-        raise RunFolderError(f'{path}: "interrupted" is {kpis["interrupted"]!r}, expected true or false')
+        raise RunFolderError(f'{path}: "interrupted" is {json.dumps(kpis["interrupted"])}, expected true or false')
     return kpis
 
 
