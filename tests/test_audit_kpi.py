@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import shutil
 from pathlib import Path
 
@@ -9,8 +10,9 @@ import pandas as pd
 import pytest
 
 from prebook_sumo.config import load_config
-from prebook_sumo.results.audit import audit_run
-from prebook_sumo.results.kpi import distance_split
+from prebook_sumo.results.audit import Check, audit_run
+from prebook_sumo.results.kpi import RunInfo, compute, distance_split, read_edge_traffic
+from prebook_sumo.results.writers import read_stops
 from prebook_sumo.simulation.loop import run
 
 from conftest import DEMO_CONFIG
@@ -73,6 +75,7 @@ def test_audit_detects_long_ride(demo_run, tmp_path):
     rep = audit_run(_tampered(demo_run, tmp_path / "ride", apply))
     assert rep.ok and not rep.strict_ok
     assert any("rode" in v for v in rep.promise_breaks)
+    assert rep.count(Check.DETOUR_OVER) == rep.checked["served"] and rep.kept_share == 0.0
 
 
 def test_audit_detects_over_capacity(demo_run, tmp_path):
@@ -120,11 +123,61 @@ def test_distance_split_hand_computed():
 
 def test_kpis_match_tables(demo_run):
     """kpis.json counts agree with requests.csv."""
-    import json
-
     k = json.loads((demo_run / "kpis.json").read_text())
     req = pd.read_csv(demo_run / "requests.csv")
     assert k["served"] == (req["status"] == "served").sum()
     served = req[req["status"] == "served"]
     assert k["wait_s"]["median"] == pytest.approx(served["wait"].median())
     assert k["direct_km_served"] == pytest.approx(served["direct_distance"].sum() / 1000)
+
+
+def _recomputed(run_dir: Path):
+    """The typed KPIs computed again from a run folder's own files."""
+    cfg = load_config(DEMO_CONFIG, ["simulation.end=900", "operator.online=insertion"])
+    params = cfg.service_params
+    odo = pd.read_csv(run_dir / "vehicle_odometers.csv", dtype={"vehicle": str})
+    info = RunInfo(
+        fleet_size=cfg.fleet.size,
+        start=cfg.simulation.start,
+        end=cfg.simulation.end,
+        step_length=cfg.simulation.step_length,
+    )
+    return compute(
+        pd.read_csv(run_dir / "requests.csv", dtype={"id": str, "vehicle": str}),
+        read_stops(run_dir / "vehicle_stops.csv"),
+        dict(zip(odo["vehicle"], odo["odometer"], strict=True)),
+        params,
+        info,
+        traffic=read_edge_traffic(run_dir / "edgedata.xml"),
+    )
+
+
+def test_typed_kpis_reproduce_kpis_json(demo_run):
+    """compute() over the run's own tables gives kpis.json (less the run's counters and
+    wall times), as attributes and as the dict view, and the audit's kept share is the
+    KPI's."""
+    written = json.loads((demo_run / "kpis.json").read_text())
+    kpis = _recomputed(demo_run)
+    again = kpis.to_dict()
+    for section in ("wall_seconds", "fleet"):
+        written.pop(section), again.pop(section)
+    assert again == {k: v for k, v in written.items() if k in again}
+    assert kpis.served == written["served"] == kpis["served"]
+    assert kpis.by_kind.on_demand.wait.median == written["by_kind"]["on_demand"]["wait_s"]["median"]
+    assert kpis.fleet_km.total == pytest.approx(written["fleet_km"]["total"])
+    assert audit_run(demo_run).kept_share == kpis.promises.kept_share == written["promises"]["kept_share"]
+
+
+def test_kpi_and_audit_agree_on_a_tampered_real_run(demo_run, tmp_path):
+    """Rides stretched past the limit in a real run's requests.csv: the recomputed KPIs
+    and the audit count the same broken promises."""
+
+    def apply(req: pd.DataFrame) -> None:
+        m = (req["status"] == "served") & (req.index % 3 == 0)
+        req.loc[m, "in_vehicle_time"] = req.loc[m, "direct_time"] * 2 + 60
+        req.loc[m, "detour_ratio"] = (req.loc[m, "in_vehicle_time"] - 30) / req.loc[m, "direct_time"] - 1
+
+    folder = _tampered(demo_run, tmp_path / "ride", apply)
+    kpis, rep = _recomputed(folder), audit_run(folder)
+    assert kpis.promises.detour_violations == rep.count(Check.DETOUR_OVER) > 0
+    assert kpis.promises.kept_share == rep.kept_share < 1.0

@@ -10,6 +10,7 @@ written before and after the typed KPIs compare equal. :class:`Kpis` is also a r
 
 from __future__ import annotations
 
+import copy
 import dataclasses
 import json
 import math
@@ -201,7 +202,7 @@ class Kpis(Mapping[str, Any]):
 
     def to_dict(self) -> dict[str, Any]:
         """``kpis.json`` as a dict (a fresh copy: changing it does not change the KPIs)."""
-        return json.loads(json.dumps(self._dict))
+        return copy.deepcopy(self._dict)
 
     def to_json(self, *, indent: int | None = 2) -> str:
         """The text of ``kpis.json``."""

@@ -148,7 +148,8 @@ def read_kpis(path: Path) -> dict[str, Any]:
     if not isinstance(kpis, dict):
         raise RunFolderError(f"{path}: expected a JSON object, found {type(kpis).__name__}")
     if not isinstance(kpis.get("interrupted", False), bool):
-        raise RunFolderError(f'{path}: "interrupted" is {json.dumps(kpis["interrupted"])}, expected true or false')
+        got = json.dumps(kpis["interrupted"])
+        raise RunFolderError(f'{path}: "interrupted" is {got}, expected true or false')
     return kpis
 
 
