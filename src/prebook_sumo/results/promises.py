@@ -63,7 +63,7 @@ class PromiseRules:
         return (1 + self.max_detour) * direct_time + self.boarding_time
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)  # holds pandas objects: compare their fields instead
 class Judgement:
     """Per picked-up request (rows aligned with the input's picked-up rows).
 
