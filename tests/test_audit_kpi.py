@@ -8,6 +8,7 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
+import yaml
 
 from prebook_sumo.config import load_config
 from prebook_sumo.results.audit import Check, audit_run
@@ -17,11 +18,13 @@ from prebook_sumo.simulation.loop import run
 
 from conftest import DEMO_CONFIG
 
+DEMO_SETTINGS = ["simulation.end=900", "operator.online=insertion"]
+
 
 @pytest.fixture(scope="module")
 def demo_run(tmp_path_factory) -> Path:
     out = tmp_path_factory.mktemp("run")
-    cfg = load_config(DEMO_CONFIG, ["simulation.end=900", "operator.online=insertion"])
+    cfg = load_config(DEMO_CONFIG, DEMO_SETTINGS)
     run(cfg, out, progress=False)
     return out
 
@@ -131,9 +134,9 @@ def test_kpis_match_tables(demo_run):
     assert k["direct_km_served"] == pytest.approx(served["direct_distance"].sum() / 1000)
 
 
-def _recomputed(run_dir: Path):
+def _recomputed(run_dir: Path, overrides: tuple[str, ...] = ()):
     """The typed KPIs computed again from a run folder's own files."""
-    cfg = load_config(DEMO_CONFIG, ["simulation.end=900", "operator.online=insertion"])
+    cfg = load_config(DEMO_CONFIG, [*DEMO_SETTINGS, *overrides])
     params = cfg.service_params
     odo = pd.read_csv(run_dir / "vehicle_odometers.csv", dtype={"vehicle": str})
     info = RunInfo(
@@ -181,3 +184,17 @@ def test_kpi_and_audit_agree_on_a_tampered_real_run(demo_run, tmp_path):
     kpis, rep = _recomputed(folder), audit_run(folder)
     assert kpis.promises.detour_violations == rep.count(Check.DETOUR_OVER) > 0
     assert kpis.promises.kept_share == rep.kept_share < 1.0
+
+
+def test_kpi_and_audit_agree_with_5s_steps(tmp_path):
+    """A real demo run with 5-s SUMO steps: the KPIs (tolerance from step_length) and the
+    audit (tolerance from config.resolved.yaml) judge every promise alike."""
+    overrides = ("simulation.step_length=5",)
+    run(load_config(DEMO_CONFIG, [*DEMO_SETTINGS, *overrides]), tmp_path, progress=False)
+    assert yaml.safe_load((tmp_path / "config.resolved.yaml").read_text())["simulation"]["step_length"] == 5
+    kpis, rep = _recomputed(tmp_path, overrides), audit_run(tmp_path)
+    assert rep.ok, rep.summary()
+    assert rep.rules is not None and rep.rules.tolerance == 10.0
+    assert kpis.promises.late_pickups == rep.count(Check.LATE_PICKUP)
+    assert kpis.promises.detour_violations == rep.count(Check.DETOUR_OVER)
+    assert kpis.promises.kept_share == rep.kept_share

@@ -101,7 +101,7 @@ class AuditReport:
     def summary(self, *, strict: bool = False) -> str:
         passed = self.strict_ok if strict else self.ok
         lines = [f"audit of {self.run_dir}: {'PASSED' if passed else 'FAILED'}"]
-        lines += [f"  checked {k}: {v:g}" for k, v in self.checked.items()]
+        lines += [f"  checked {k}: {v}" for k, v in self.checked.items()]
         lines += self._integrity_lines() + self._promise_lines(strict)
         return "\n".join(lines)
 
