@@ -100,3 +100,20 @@ def test_compute_kpis_adapter_is_the_dict():
     info = RunInfo(fleet_size=1, start=0.0, end=3600.0)
     args = (request_rows(), stop_rows(), {"v0": 7000.0}, PARAMS, info)
     assert compute_kpis(*args) == compute(*args).to_dict()
+
+
+@pytest.mark.parametrize("case", ["demo", "demo_pb25"])
+def test_kpis_json_reads_back_to_the_same_text(case):
+    """Kpis.from_dict inverts to_dict: a kpis.json read back and written again is the
+    same text, byte for byte (sections the loop added included)."""
+    text = (GOLDEN / case / "kpis.json").read_text()
+    kpis = Kpis.from_dict(json.loads(text))
+    assert kpis.to_json() == text
+    assert kpis.traffic is not None and kpis.traffic.busiest_edges[0].entered > 0
+
+
+def test_from_dict_names_what_is_missing():
+    d = _synthetic().to_dict()
+    del d["promises"]["by_kind"]["prebooked"]
+    with pytest.raises(ValueError, match=r"kpis\.promises\.by_kind: lacks 'prebooked'"):
+        Kpis.from_dict(d)

@@ -14,10 +14,11 @@ import copy
 import dataclasses
 import json
 import math
+import types
 from collections.abc import Iterator, Mapping
 from dataclasses import dataclass, field
 from functools import cached_property
-from typing import Any, Generic, TypeVar, cast
+from typing import Any, Generic, TypeVar, Union, cast, get_args, get_origin, get_type_hints
 
 import numpy as np
 
@@ -193,6 +194,13 @@ class Kpis(Mapping[str, Any]):
 
     __hash__ = None  # type: ignore[assignment]  # holds a mapping
 
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any]) -> Kpis:
+        """The typed KPIs of a ``kpis.json`` read back (``to_dict`` inverted); top-level
+        keys that are no field become ``sections``. Raises ValueError naming the first
+        missing key."""
+        return cast(Kpis, _decode(cls, data, "kpis"))
+
     def with_sections(self, **sections: Any) -> Kpis:
         """A copy with further top-level sections (JSON-ready values) appended."""
         return dataclasses.replace(self, sections={**self.sections, **sections})
@@ -245,3 +253,48 @@ def plain(obj: Any) -> Any:
     if isinstance(obj, float) and not math.isfinite(obj):
         return None
     return obj
+
+
+def _decode(tp: Any, value: Any, where: str) -> Any:
+    """``value`` (plain JSON) as type ``tp``, the inverse of :func:`plain`."""
+    origin = get_origin(tp)
+    if value is None:
+        return None
+    if origin in (Union, types.UnionType):
+        (inner,) = [a for a in get_args(tp) if a is not type(None)]
+        return _decode(inner, value, where)
+    if origin is tuple:
+        return tuple(_decode(get_args(tp)[0], v, f"{where}[{i}]") for i, v in enumerate(value))
+    if origin is PerKind:
+        (inner,) = get_args(tp)
+        return PerKind(
+            *(_decode(inner, _get(value, k, where), f"{where}.{k}") for k in ("on_demand", "prebooked"))
+        )
+    if dataclasses.is_dataclass(tp) and isinstance(tp, type):
+        return _decode_dataclass(tp, value, where)
+    if tp in (float, int, bool, str):
+        return tp(value)
+    return value  # Any, Mapping[str, Any]
+
+
+def _decode_dataclass(cls: type, value: Any, where: str) -> Any:
+    if not isinstance(value, Mapping):
+        raise ValueError(f"{where}: expected an object, found {type(value).__name__}")
+    hints = get_type_hints(cls)
+    known = {f.metadata.get("json", f.name) for f in dataclasses.fields(cls)}
+    kwargs: dict[str, Any] = {}
+    for f in dataclasses.fields(cls):
+        key = f.metadata.get("json", f.name)
+        if f.metadata.get("flatten"):
+            kwargs[f.name] = {k: v for k, v in value.items() if k not in known}
+        elif key in value:
+            kwargs[f.name] = _decode(hints[f.name], value[key], f"{where}.{key}")
+        elif not f.metadata.get("omit_none"):
+            raise ValueError(f"{where}: lacks {key!r}")
+    return cls(**kwargs)
+
+
+def _get(value: Any, key: str, where: str) -> Any:
+    if not isinstance(value, Mapping) or key not in value:
+        raise ValueError(f"{where}: lacks {key!r}")
+    return value[key]
