@@ -96,8 +96,10 @@ def test_cli_audit_process_exit_code(tmp_path):
     assert "requests.csv" in proc.stderr and "Traceback" not in proc.stderr
 
 
-def test_run_folder_error_is_a_user_error():
+def test_run_folder_error_is_a_user_error(tmp_path):
     assert issubclass(RunFolderError, PrebookSumoError)
+    with pytest.raises(RunFolderError, match="no such run folder"):
+        audit_run(tmp_path / "nowhere")
 
 
 def _audit(tmp_path, trips=TRIPS, *, stops=None, **kw):

@@ -28,6 +28,7 @@ from pathlib import Path
 
 import pandas as pd
 
+from prebook_sumo.errors import RunFolderError
 from prebook_sumo.results import run_files
 from prebook_sumo.results.promises import ROUNDING, TOLERANCE_STEPS, PromiseRules, judge
 from prebook_sumo.results.run_files import AuditSettings
@@ -142,6 +143,8 @@ class AuditReport:
 def audit_run(run_dir: Path) -> AuditReport:
     """Audit the run folder ``run_dir``; a damaged folder raises RunFolderError."""
     run_dir = Path(run_dir)
+    if not run_dir.is_dir():
+        raise RunFolderError(f"{run_dir}: no such run folder")
     settings = run_files.read_settings(run_dir / "config.resolved.yaml")
     requests = run_files.read_requests(run_dir / "requests.csv")
     stops = run_files.read_stop_log(run_dir / "vehicle_stops.csv")
