@@ -40,3 +40,8 @@ class RunStopped(SimulationError):
         super().__init__(message)
         self.result = result
         self.exit_code = exit_code
+
+
+class RunFolderError(PrebookSumoError):
+    """A run folder given to ``audit`` (or read back otherwise) lacks a file or holds a
+    damaged one; the message names the file and what is wrong with it."""
