@@ -11,6 +11,8 @@ Relative paths in a config file are resolved against that file's directory.
 from __future__ import annotations
 
 import dataclasses
+import math
+import re
 import types
 import typing
 from dataclasses import dataclass, field
@@ -22,8 +24,13 @@ import yaml
 from prebook_sumo.errors import ConfigError
 from prebook_sumo.model import ServiceParams
 
+DAY = 86_400.0
+WEEK = 7 * DAY
+
 
 def _range(lo: float | None = None, hi: float | None = None, *, lo_open: bool = False) -> dict[str, Any]:
+    """Allowed values of a number. Every number must also be finite: a NaN passes every
+    ``<``/``>`` check, and an infinite time or rate makes a run hang or eat all memory."""
     return {"lo": lo, "hi": hi, "lo_open": lo_open}
 
 
@@ -33,14 +40,16 @@ def _f(default: Any, doc: str, **rng: Any) -> Any:
 
 @dataclass(frozen=True)
 class SimulationConfig:
-    start: float = _f(0.0, "simulation start [s of day]", **_range(0))
-    end: float = _f(3600.0, "simulation end [s of day]; requests after it are not loaded", **_range(0))
+    start: float = _f(0.0, "simulation start [s of day]", **_range(0, WEEK))
+    end: float = _f(3600.0, "simulation end [s of day]; requests after it are not loaded", **_range(0, WEEK))
     step_length: float = _f(1.0, "SUMO step length [s]", **_range(0.1, 10))
-    seed: int = _f(42, "seed of every random choice (demand, initial positions, SUMO)", **_range(0))
+    seed: int = _f(
+        42, "seed of every random choice (demand, initial positions, SUMO)", **_range(0, 2**31 - 1)
+    )
     drain: float = _f(
         3600.0,
         "extra simulated time after `end` in which accepted customers are still served [s]",
-        **_range(0),
+        **_range(0, WEEK),
     )
 
 
@@ -76,7 +85,7 @@ class NetworkConfig:
     live_interval: float = _f(
         300.0,
         "travel_times=live: seconds between updates of the operator's edge times",
-        **_range(1),
+        **_range(1, WEEK),
     )
     live_smoothing: float = _f(
         0.3,
@@ -93,14 +102,14 @@ class NetworkConfig:
 
 @dataclass(frozen=True)
 class FleetConfig:
-    size: int = _f(20, "number of vehicles", **_range(1))
+    size: int = _f(20, "number of vehicles", **_range(1, 100_000))
     capacity: int = _f(4, "seats per vehicle", **_range(1, 20))
 
 
 @dataclass(frozen=True)
 class SyntheticDemandConfig:
-    requests_per_hour: float = _f(240.0, "mean request rate of the synthetic generator", **_range(0))
-    min_direct_distance: float = _f(400.0, "shortest trip the generator emits [m]", **_range(0))
+    requests_per_hour: float = _f(240.0, "mean request rate of the synthetic generator", **_range(0, 1e6))
+    min_direct_distance: float = _f(400.0, "shortest trip the generator emits [m]", **_range(0, 1e6))
 
 
 @dataclass(frozen=True)
@@ -122,58 +131,68 @@ class BackgroundConfig:
     scale: float = _f(
         1.0,
         "demand factor on the background trips (SUMO --scale: seeded dropping or duplicating)",
-        **_range(0),
+        **_range(0, 100),
     )
 
 
 @dataclass(frozen=True)
 class ServiceConfig:
-    max_wait: float = _f(360.0, "latest pick-up = earliest pick-up + max_wait [s]", **_range(0))
-    max_detour: float = _f(0.40, "ride time <= (1 + max_detour) * direct time (+ boarding)", **_range(0))
-    boarding_time: float = _f(30.0, "time a stop takes to board or alight [s]", **_range(0))
-    c_dis: float = _f(0.25, "distance cost [€/km]", **_range(0))
-    c_vot: float = _f(16.2, "value of time [€/h] on drop-off - earliest pick-up", **_range(0))
-    penalty: float = _f(10_000.0, "reward P per served request [€]", **_range(0))
+    max_wait: float = _f(360.0, "latest pick-up = earliest pick-up + max_wait [s]", **_range(0, DAY))
+    max_detour: float = _f(0.40, "ride time <= (1 + max_detour) * direct time (+ boarding)", **_range(0, 100))
+    boarding_time: float = _f(30.0, "time a stop takes to board or alight [s]", **_range(0, 3600))
+    c_dis: float = _f(0.25, "distance cost [€/km]", **_range(0, 1e6))
+    c_vot: float = _f(16.2, "value of time [€/h] on drop-off - earliest pick-up", **_range(0, 1e6))
+    penalty: float = _f(10_000.0, "reward P per served request [€]", **_range(0, 1e9))
     planning_buffer: float = _f(
         10.0,
         "slack [s] the planner keeps on every promise (latest pick-up, ride time) so that "
         "SUMO's travel-time noise does not break them",
-        **_range(0),
+        **_range(0, 3600),
     )
 
 
 @dataclass(frozen=True)
 class AlonsoMoraConfig:
-    max_grade: int = _f(8, "largest number of new/reassignable requests in one bundle", **_range(1))
+    max_grade: int = _f(8, "largest number of new/reassignable requests in one bundle", **_range(1, 64))
     max_bundles_per_vehicle: int = _f(
-        100_000, "cap on bundles per vehicle (a cap below the true count can lose optimality)", **_range(1)
+        100_000,
+        "cap on bundles per vehicle (a cap below the true count can lose optimality)",
+        **_range(1, 1e9),
     )
     candidate_vehicles: int = _f(
-        0, "consider only this many nearest vehicles per request (0: all that can reach it)", **_range(0)
+        0,
+        "consider only this many nearest vehicles per request (0: all that can reach it)",
+        **_range(0, 100_000),
     )
     solver: Literal["cpsat", "highs", "scip"] = _f(
         "highs", "solver of the assignment ILP (highs: fastest in benchmarks/bench_online.py)"
     )
-    time_limit: float = _f(10.0, "solver time limit per batch [s]", **_range(0, lo_open=True))
+    time_limit: float = _f(10.0, "solver time limit per batch [s]", **_range(0, DAY, lo_open=True))
     num_workers: int = _f(2, "solver threads", **_range(1, 64))
 
 
 @dataclass(frozen=True)
 class FboConfig:
-    n_batch_c: int = _f(2, "N_batch^c: batches in a rolling window after the fixed one", **_range(0))
-    n_batch_max_s: int = _f(20, "N_batch^max,s: requests per batch", **_range(1))
-    time_limit: float = _f(30.0, "solver time limit per window [s]", **_range(0, lo_open=True))
+    n_batch_c: int = _f(2, "N_batch^c: batches in a rolling window after the fixed one", **_range(0, 1000))
+    n_batch_max_s: int = _f(20, "N_batch^max,s: requests per batch", **_range(1, 100_000))
+    time_limit: float = _f(30.0, "solver time limit per window [s]", **_range(0, DAY, lo_open=True))
     num_workers: int = _f(2, "CP-SAT threads", **_range(1, 64))
-    max_grade: int = _f(3, "largest request bundle (requests); larger can be better but slower", **_range(1))
-    max_bundles: int = _f(5000, "cap on bundles per batch (a cap can lose optimality)", **_range(1))
+    max_grade: int = _f(
+        3, "largest request bundle (requests); larger can be better but slower", **_range(1, 64)
+    )
+    max_bundles: int = _f(5000, "cap on bundles per batch (a cap can lose optimality)", **_range(1, 1e9))
     max_in_edges: int = _f(
-        25, "connection-graph edges kept into each bundle (cheapest; a cap can lose optimality)", **_range(1)
+        25,
+        "connection-graph edges kept into each bundle (cheapest; a cap can lose optimality)",
+        **_range(1, 1e6),
     )
 
 
 @dataclass(frozen=True)
 class InsertionConfig:
-    n_insert_max_v: int = _f(25, "N_insert^max,v: nearest vehicles tried per pre-booking", **_range(1))
+    n_insert_max_v: int = _f(
+        25, "N_insert^max,v: nearest vehicles tried per pre-booking", **_range(1, 100_000)
+    )
 
 
 @dataclass(frozen=True)
@@ -181,12 +200,20 @@ class OperatorConfig:
     online: Literal["alonso_mora", "insertion"] = _f("alonso_mora", "online assignment method")
     prebooking: Literal["fbo", "insertion"] = _f("fbo", "offline pre-booking planner")
     repositioning: bool = _f(False, "reactive repositioning of idle vehicles")
-    delta_t: float = _f(60.0, "Δt: time between operator batches [s]", **_range(0, lo_open=True))
-    t_short: float = _f(720.0, "T_short: pre-bookings this close are reassignable [s]", **_range(0))
-    t_rev: float = _f(720.0, "T_rev: pre-booked stops this close are revealed [s]; >= t_short", **_range(0))
-    t_repo: float = _f(3600.0, "T_repo: slack a pre-booked vehicle needs to be repositioned [s]", **_range(0))
+    delta_t: float = _f(
+        60.0,
+        "Δt: time between operator batches [s]; at most the simulated window",
+        **_range(0, DAY, lo_open=True),
+    )
+    t_short: float = _f(720.0, "T_short: pre-bookings this close are reassignable [s]", **_range(0, WEEK))
+    t_rev: float = _f(
+        720.0, "T_rev: pre-booked stops this close are revealed [s]; >= t_short", **_range(0, WEEK)
+    )
+    t_repo: float = _f(
+        3600.0, "T_repo: slack a pre-booked vehicle needs to be repositioned [s]", **_range(0, WEEK)
+    )
     repositioning_period: float = _f(
-        600.0, "time between repositioning rounds [s]", **_range(0, lo_open=True)
+        600.0, "time between repositioning rounds [s]", **_range(0, WEEK, lo_open=True)
     )
     alonso_mora: AlonsoMoraConfig = field(default_factory=AlonsoMoraConfig)
     fbo: FboConfig = field(default_factory=FboConfig)
@@ -196,7 +223,7 @@ class OperatorConfig:
 @dataclass(frozen=True)
 class OutputConfig:
     dir: Path = _f(Path("../output/demo"), "run output folder")
-    edgedata_period: float = _f(900.0, "aggregation period of SUMO edgeData [s]", **_range(1))
+    edgedata_period: float = _f(900.0, "aggregation period of SUMO edgeData [s]", **_range(1, WEEK))
     progress: bool = _f(True, "show a progress bar over simulated time")
 
 
@@ -245,15 +272,75 @@ def default_config_path() -> Path:
     )
 
 
+class _DuplicateKey(Exception):
+    def __init__(self, key: Any, line: int) -> None:
+        super().__init__(key, line)
+        self.key, self.line = key, line
+
+
+class _UniqueKeyLoader(yaml.SafeLoader):
+    """``yaml.SafeLoader`` that refuses a key given twice in one mapping. Plain YAML keeps
+    the last one, so a second ``fleet:`` section silently drops the first one's settings."""
+
+    def construct_mapping(self, node: yaml.MappingNode, deep: bool = False) -> dict[Any, Any]:
+        seen: set[Any] = set()
+        for key_node, _ in node.value:
+            if key_node.tag == "tag:yaml.org,2002:merge":
+                continue
+            key = self.construct_object(key_node, deep=True)
+            try:
+                dup = key in seen
+            except TypeError:  # unhashable key: SafeLoader's own error says so
+                break
+            if dup:
+                raise _DuplicateKey(key, key_node.start_mark.line + 1)
+            seen.add(key)
+        return super().construct_mapping(node, deep=deep)
+
+
+def parse_yaml(text: str, where: str) -> Any:
+    """YAML text into plain data, refusing duplicate keys; ``where`` names the source in
+    the :class:`ConfigError`."""
+    try:
+        return yaml.load(text, Loader=_UniqueKeyLoader)
+    except _DuplicateKey as exc:
+        raise ConfigError(
+            f"{where}, line {exc.line}: key {exc.key!r} is given twice in the same section (YAML "
+            "would silently keep only the last one); merge the two"
+        ) from None
+    except yaml.YAMLError as exc:
+        raise ConfigError(f"{where} is not valid YAML: {exc}") from None
+
+
+def read_text_file(path: Path, what: str) -> str:
+    """A small text input (config, study) as UTF-8, with one clear error for a missing,
+    unreadable or binary file."""
+    if path.is_dir():
+        raise ConfigError(f"{what} {path} is a folder, not a file")
+    if not path.is_file():
+        raise ConfigError(f"{what} {path} does not exist")
+    try:
+        raw = path.read_bytes()
+    except OSError as exc:
+        raise ConfigError(f"{what} {path} cannot be read: {exc.strerror or exc}") from None
+    try:
+        return raw.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        raise ConfigError(
+            f"{what} {path} is not UTF-8 text (byte 0x{raw[exc.start]:02x} at offset {exc.start}); "
+            "save it as UTF-8"
+        ) from None
+
+
 def load_config(path: Path | None = None, overrides: list[str] | tuple[str, ...] = ()) -> Config:
     """Read a YAML config, apply ``key.path=value`` overrides and validate everything."""
     path = Path(path) if path is not None else default_config_path()
-    if not path.is_file():
-        raise ConfigError(f"config file {path} does not exist")
-    try:
-        data = yaml.safe_load(path.read_text()) or {}
-    except yaml.YAMLError as exc:
-        raise ConfigError(f"config file {path} is not valid YAML: {exc}") from None
+    data = parse_yaml(read_text_file(path, "config file"), f"config file {path}")
+    if data is None:
+        raise ConfigError(
+            f"config file {path} is empty; give at least the sections that differ from the "
+            "defaults, e.g. network: {{net_file: my.net.xml}} (see configs/demo.yaml)"
+        )
     if not isinstance(data, dict):
         raise ConfigError(f"config file {path}: the top level must be a mapping of sections")
     keys = frozenset(_apply_override(data, item) for item in overrides)
@@ -269,7 +356,9 @@ class _Ctx:
     overridden: frozenset[str] = frozenset()
 
     def at(self, key: str) -> str:
-        return f"--set {key}" if key in self.overridden else f"{self.source}: {key}"
+        parts = key.split(".")
+        prefixes = {".".join(parts[: i + 1]) for i in range(len(parts))}
+        return f"--set {key}" if prefixes & self.overridden else f"{self.source}: {key}"
 
 
 def config_from_dict(
@@ -282,24 +371,29 @@ def config_from_dict(
     ctx = _Ctx(source, base_dir or Path.cwd(), overridden)
     cfg = _build(Config, data, "", ctx)
     cfg = dataclasses.replace(cfg, source=source)
-    _check_cross_fields(cfg, source)
+    _check_cross_fields(cfg, ctx)
     return cfg
 
 
 def _apply_override(data: dict[str, Any], item: str) -> str:
     key, sep, raw = item.partition("=")
+    key = key.strip()
     if not sep or not key:
         raise ConfigError(f"--set {item!r}: expected key.path=value, e.g. --set fleet.size=30")
     try:
-        value = yaml.safe_load(raw)
-    except yaml.YAMLError:
+        value = parse_yaml(raw, f"--set {key}")
+    except ConfigError:
         value = raw
     node = data
     parts = key.split(".")
-    for part in parts[:-1]:
+    if not all(parts):
+        raise ConfigError(f"--set {item!r}: {key!r} is not a dotted key path, e.g. fleet.size")
+    for i, part in enumerate(parts[:-1]):
         child = node.setdefault(part, {})
+        if child is None:
+            child = node[part] = {}
         if not isinstance(child, dict):
-            raise ConfigError(f"--set {item!r}: {part!r} is not a section")
+            raise ConfigError(f"--set {item!r}: {'.'.join(parts[: i + 1])!r} is not a section")
         node = child
     node[parts[-1]] = value
     return key
@@ -313,7 +407,7 @@ def _build(cls: type, data: Any, prefix: str, ctx: _Ctx) -> Any:
         raise ConfigError(f"{ctx.at(where)} must be a mapping of keys, got {data!r}")
     hints = typing.get_type_hints(cls)
     fields = {f.name: f for f in dataclasses.fields(cls) if not f.metadata.get("internal")}
-    unknown = sorted(set(data) - set(fields))
+    unknown = sorted((k for k in data if k not in fields), key=str)
     if unknown:
         raise ConfigError(
             f"{ctx.at(prefix + str(unknown[0]))}: unknown key; allowed keys in {where}: {', '.join(fields)}"
@@ -324,6 +418,16 @@ def _build(cls: type, data: Any, prefix: str, ctx: _Ctx) -> Any:
             continue
         kwargs[name] = _convert(hints[name], data[name], f"{prefix}{name}", f.metadata, ctx)
     return cls(**kwargs)
+
+
+# a number written without YAML 1.1's dot, e.g. 1e3 (YAML reads it as a string)
+_NUMBER = re.compile(r"[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?")
+
+
+def _number(value: Any) -> Any:
+    if isinstance(value, str) and _NUMBER.fullmatch(value.strip()):
+        return float(value)
+    return value
 
 
 def _convert(tp: Any, value: Any, key: str, meta: Any, ctx: _Ctx) -> Any:
@@ -337,7 +441,7 @@ def _convert(tp: Any, value: Any, key: str, meta: Any, ctx: _Ctx) -> Any:
         return _convert(args[0], value, key, meta, ctx)
     if origin is Literal:
         allowed = typing.get_args(tp)
-        if value not in allowed:
+        if not isinstance(value, str) or value not in allowed:
             raise ConfigError(f"{ctx.at(key)} = {value!r} is not allowed; choose one of {', '.join(allowed)}")
         return value
     if tp is bool:
@@ -345,17 +449,23 @@ def _convert(tp: Any, value: Any, key: str, meta: Any, ctx: _Ctx) -> Any:
             raise ConfigError(f"{ctx.at(key)} = {value!r} must be true or false")
         return value
     if tp is int:
+        value = _number(value)
+        if isinstance(value, float) and math.isfinite(value) and value.is_integer():
+            value = int(value)  # 1e3 or 30.0 for a count
         if isinstance(value, bool) or not isinstance(value, int):
             raise ConfigError(f"{ctx.at(key)} = {value!r} must be a whole number")
         _check_range(value, key, meta, ctx)
         return value
     if tp is float:
+        value = _number(value)
         if isinstance(value, bool) or not isinstance(value, int | float):
             raise ConfigError(f"{ctx.at(key)} = {value!r} must be a number")
+        if not math.isfinite(value):
+            raise ConfigError(f"{ctx.at(key)} = {value!r} must be a finite number (not NaN or infinity)")
         _check_range(float(value), key, meta, ctx)
         return float(value)
     if tp is Path:
-        if not isinstance(value, str) or not value:
+        if not isinstance(value, str) or not value.strip() or "\0" in value:
             raise ConfigError(f"{ctx.at(key)} = {value!r} must be a file path (a string)")
         p = Path(value).expanduser()
         return p if p.is_absolute() else (ctx.base_dir / p).resolve()
@@ -364,43 +474,62 @@ def _convert(tp: Any, value: Any, key: str, meta: Any, ctx: _Ctx) -> Any:
 
 def _check_range(value: float, key: str, meta: Any, ctx: _Ctx) -> None:
     lo, hi, lo_open = meta.get("lo"), meta.get("hi"), meta.get("lo_open", False)
-    if lo is not None and (value < lo or (lo_open and value == lo)):
-        bound = f"> {lo}" if lo_open else f">= {lo}"
-        raise ConfigError(f"{ctx.at(key)} = {value!r} is out of range; it must be {bound}")
-    if hi is not None and value > hi:
-        raise ConfigError(f"{ctx.at(key)} = {value!r} is out of range; it must be <= {hi}")
+    allowed = (f"> {lo:g}" if lo_open else f">= {lo:g}") if lo is not None else ""
+    if hi is not None:
+        allowed += f"{' and ' if allowed else ''}<= {hi:g}"
+    if (lo is not None and (value < lo or (lo_open and value == lo))) or (hi is not None and value > hi):
+        raise ConfigError(f"{ctx.at(key)} = {value!r} is out of range; it must be {allowed}")
 
 
-def _check_cross_fields(cfg: Config, source: str) -> None:
+def _check_cross_fields(cfg: Config, ctx: _Ctx) -> None:
     sim, op, dem, net = cfg.simulation, cfg.operator, cfg.demand, cfg.network
+    at = ctx.at
     if sim.end <= sim.start:
         raise ConfigError(
-            f"{source}: simulation.end = {sim.end} must be after simulation.start = {sim.start}"
+            f"{at('simulation.end')} = {sim.end:g} must be after simulation.start = {sim.start:g}"
         )
+    window = sim.end - sim.start
     if op.t_rev < op.t_short:
-        raise ConfigError(f"{source}: operator.t_rev = {op.t_rev} must be >= operator.t_short = {op.t_short}")
+        raise ConfigError(
+            f"{at('operator.t_rev')} = {op.t_rev:g} must be >= operator.t_short = {op.t_short:g}"
+        )
     if op.delta_t < sim.step_length:
         raise ConfigError(
-            f"{source}: operator.delta_t = {op.delta_t} must be >= simulation.step_length = {sim.step_length}"
+            f"{at('operator.delta_t')} = {op.delta_t:g} must be >= simulation.step_length = "
+            f"{sim.step_length:g}"
         )
-    if not net.net_file.is_file():
-        raise ConfigError(f"{source}: network.net_file = {net.net_file} does not exist")
-    if net.factors_file is not None and not net.factors_file.is_file():
-        raise ConfigError(f"{source}: network.factors_file = {net.factors_file} does not exist")
+    if op.delta_t > window:
+        raise ConfigError(
+            f"{at('operator.delta_t')} = {op.delta_t:g} s is longer than the simulated window "
+            f"(simulation.end - simulation.start = {window:g} s): the operator would plan at most once"
+        )
+    if sim.step_length > window:
+        raise ConfigError(
+            f"{at('simulation.step_length')} = {sim.step_length:g} s is longer than the simulated window "
+            f"({window:g} s)"
+        )
+    _check_input_file(net.net_file, "network.net_file", at)
+    if net.factors_file is not None:
+        _check_input_file(net.factors_file, "network.factors_file", at)
     bg = cfg.background.file
     if bg is not None:
-        if not bg.is_file():
-            raise ConfigError(f"{source}: background.file = {bg} does not exist")
+        _check_input_file(bg, "background.file", at)
         if bg.suffix.lower() not in (".csv", ".xml"):
             raise ConfigError(
-                f"{source}: background.file = {bg} must be a request CSV (.csv) or a SUMO route/trip "
+                f"{at('background.file')} = {bg} must be a request CSV (.csv) or a SUMO route/trip "
                 "file (.xml)"
             )
     if dem.source == "file":
         if dem.file is None:
-            raise ConfigError(f"{source}: demand.source = file needs demand.file (a request CSV)")
-        if not dem.file.is_file():
-            raise ConfigError(f"{source}: demand.file = {dem.file} does not exist")
+            raise ConfigError(f"{at('demand.source')} = file needs demand.file (a request CSV)")
+        _check_input_file(dem.file, "demand.file", at)
+
+
+def _check_input_file(path: Path, key: str, at: Any) -> None:
+    if path.is_dir():
+        raise ConfigError(f"{at(key)} = {path} is a folder, not a file")
+    if not path.is_file():
+        raise ConfigError(f"{at(key)} = {path} does not exist")
 
 
 def config_to_dict(cfg: Config) -> dict[str, Any]:
