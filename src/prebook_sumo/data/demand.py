@@ -5,9 +5,9 @@ Request file format (one row per request, header required):
 =================  =====================================================================
 column             meaning
 =================  =====================================================================
-id                 unique request id (string)
+id                 unique request id: letters, digits and ``_ . : -`` only
 kind               ``on_demand`` or ``prebooked``
-request_time       when the operator learns of the request [s of day]; 0 for pre-bookings
+request_time       when the operator learns of the request [s of day]; must be 0 for pre-bookings
 earliest_pickup    earliest pick-up time t_e [s of day]; = request_time for on-demand
 origin_edge        SUMO edge id of the pick-up
 origin_pos         offset on that edge [m]
@@ -15,17 +15,20 @@ destination_edge   SUMO edge id of the drop-off
 destination_pos    offset on that edge [m]
 =================  =====================================================================
 
-Reading validates every row and names the file, row and column of the first problem; no
-row is silently dropped.
+Reading validates every row and names the file, line and column of the first problem; no
+row is silently dropped. The file is UTF-8 (a byte-order mark is fine) or UTF-16 with a
+byte-order mark; other encodings are refused with a message that says so.
 """
 
 from __future__ import annotations
 
 import csv
+import io
 import math
 import random
+import re
 from collections.abc import Iterable, Sequence
-from dataclasses import replace
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 from prebook_sumo.errors import DemandError
@@ -63,27 +66,81 @@ def write_requests(path: Path, requests: Iterable[Request]) -> None:
             )
 
 
+ID_PATTERN = re.compile(r"[A-Za-z0-9_.:-]{1,200}")
+"""Allowed request ids: safe in every output (``;`` separates ids in the stop log, ``,``
+separates CSV columns) and in SUMO's person ids."""
+
+
+def decode_text(raw: bytes, where: str) -> str:
+    """Text of a CSV input: UTF-8 (with or without a byte-order mark) or UTF-16 with a
+    byte-order mark; anything else is refused with the encoding problem named."""
+    if raw.startswith((b"\xff\xfe", b"\xfe\xff")):
+        try:
+            return raw.decode("utf-16")
+        except UnicodeDecodeError:
+            raise DemandError(
+                f"{where} starts with a UTF-16 byte-order mark but is not valid UTF-16"
+            ) from None
+    if b"\x00" in raw[:4096]:
+        raise DemandError(
+            f"{where} contains NUL bytes: it looks like UTF-16 without a byte-order mark or a binary "
+            "file; save it as UTF-8 CSV"
+        )
+    try:
+        return raw.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        line = raw.count(b"\n", 0, exc.start) + 1
+        raise DemandError(
+            f"{where}, line {line}: byte 0x{raw[exc.start]:02x} is not UTF-8 (is the file Latin-1 / "
+            "Windows-1252?); save it as UTF-8"
+        ) from None
+
+
 def read_requests(path: Path, *, edge_lengths: dict[str, float] | None = None) -> list[Request]:
     """Read and validate a request CSV. With ``edge_lengths`` (edge id -> length) every
-    edge must exist and every offset must lie on its edge."""
+    edge must exist and every offset must lie on its edge. Line numbers in messages are the
+    file's own (blank lines counted)."""
+    if path.is_dir():
+        raise DemandError(f"request file {path} is a folder, not a file")
     if not path.is_file():
         raise DemandError(f"request file {path} does not exist")
-    with path.open(newline="") as fh:
-        reader = csv.DictReader(fh)
-        missing = [c for c in COLUMNS if c not in (reader.fieldnames or [])]
+    try:
+        raw = path.read_bytes()
+    except OSError as exc:
+        raise DemandError(f"request file {path} cannot be read: {exc.strerror or exc}") from None
+    text = decode_text(raw, f"request file {path}")
+    if not text.strip():
+        raise DemandError(f"request file {path} is empty; the header must be {','.join(COLUMNS)}")
+    reader = csv.reader(io.StringIO(text, newline=""))
+    out: list[Request] = []
+    seen: set[str] = set()
+    try:
+        header = [h.strip() for h in next(reader)]
+        missing = [c for c in COLUMNS if c not in header]
         if missing:
             raise DemandError(
                 f"request file {path}: missing column(s) {', '.join(missing)}; "
                 f"the header must be {','.join(COLUMNS)}"
             )
-        out: list[Request] = []
-        seen: set[str] = set()
-        for line, row in enumerate(reader, start=2):
-            req = _parse_row(path, line, row, edge_lengths)
+        twice = sorted({h for h in header if header.count(h) > 1})
+        if twice:
+            raise DemandError(f"request file {path}: column(s) {', '.join(twice)} given twice in the header")
+        for values in reader:
+            line = reader.line_num
+            if not values or all(not v.strip() for v in values):
+                continue  # blank line
+            if len(values) != len(header):
+                raise DemandError(
+                    f"request file {path}, line {line}: {len(values)} values but the header has "
+                    f"{len(header)} columns"
+                )
+            req = _parse_row(path, line, dict(zip(header, values, strict=True)), edge_lengths)
             if req.id in seen:
                 raise DemandError(f"request file {path}, line {line}: duplicate id {req.id!r}")
             seen.add(req.id)
             out.append(req)
+    except csv.Error as exc:
+        raise DemandError(f"request file {path}, line {reader.line_num}: not valid CSV ({exc})") from None
     return sorted(out, key=lambda r: (r.request_time, r.earliest_pickup, r.id))
 
 
@@ -100,20 +157,31 @@ def _parse_row(path: Path, line: int, row: dict[str, str], edges: dict[str, floa
         return v
 
     try:
-        kind = RequestKind(row["kind"])
+        kind = RequestKind(row["kind"].strip())
     except ValueError:
         raise DemandError(f"{where}: kind = {row['kind']!r}; use on_demand or prebooked") from None
-    rid = (row["id"] or "").strip()
+    rid = row["id"].strip()
     if not rid:
         raise DemandError(f"{where}: empty id")
+    if not ID_PATTERN.fullmatch(rid):
+        raise DemandError(
+            f"{where}: id {rid!r} may contain only letters, digits and _ . : - (at most 200 characters)"
+        )
     t_i, t_e = num("request_time"), num("earliest_pickup")
     if t_e < t_i:
-        raise DemandError(f"{where}: earliest_pickup {t_e} is before request_time {t_i}")
+        raise DemandError(f"{where}: earliest_pickup {t_e:g} is before request_time {t_i:g}")
     if kind is RequestKind.ON_DEMAND and t_e != t_i:
         raise DemandError(f"{where}: an on_demand request needs earliest_pickup = request_time")
+    if kind is RequestKind.PREBOOKED and t_i != 0:
+        raise DemandError(
+            f"{where}: a prebooked request needs request_time 0, got {t_i:g}: every pre-booking is "
+            "known before the run and planned at its start (a booking made during the run is on_demand)"
+        )
     positions = []
     for side in ("origin", "destination"):
-        edge, off = row[f"{side}_edge"], num(f"{side}_pos")
+        edge, off = row[f"{side}_edge"].strip(), num(f"{side}_pos")
+        if not edge:
+            raise DemandError(f"{where}: empty {side}_edge")
         if edges is not None:
             if edge not in edges:
                 raise DemandError(f"{where}: {side}_edge {edge!r} is not a passenger edge of the network")
@@ -125,6 +193,29 @@ def _parse_row(path: Path, line: int, row: dict[str, str], edges: dict[str, floa
     if positions[0] == positions[1]:
         raise DemandError(f"{where}: origin and destination are the same position")
     return Request(rid, kind, t_i, t_e, positions[0], positions[1])
+
+
+@dataclass(frozen=True)
+class WindowSplit:
+    """Requests of a file split by the simulated window ``[start, end)`` of earliest
+    pick-ups: the ones outside are counted, so that no request goes missing unseen."""
+
+    inside: list[Request]
+    before: int
+    after: int
+
+    @property
+    def outside(self) -> int:
+        return self.before + self.after
+
+
+def split_window(requests: Sequence[Request], start: float, end: float) -> WindowSplit:
+    inside = [r for r in requests if start <= r.earliest_pickup < end]
+    before = sum(r.earliest_pickup < start for r in requests)
+    return WindowSplit(inside, before, len(requests) - len(inside) - before)
+
+
+MAX_DRAWS = 100  # origin/destination draws per synthetic request
 
 
 def synthetic_requests(
@@ -149,11 +240,16 @@ def synthetic_requests(
         t += rng.expovariate(rate_per_hour / 3600.0)
         if t >= end:
             break
-        for _ in range(100):
+        for _ in range(MAX_DRAWS):
             o = _random_position(edge_ids, edge_lengths, rng)
             d = _random_position(edge_ids, edge_lengths, rng)
             if o.edge != d.edge and distance(o, d) >= min_direct_distance:  # type: ignore[operator]
                 break
+        else:  # the old behaviour kept the last, too short, draw without a word
+            raise DemandError(
+                f"demand.synthetic.min_direct_distance = {min_direct_distance:g} m: no trip that long "
+                f"was found in {MAX_DRAWS} random draws on this net; lower it (the net may be smaller)"
+            )
         t_r = round(t, 1)
         out.append(Request(f"r{k:06d}", RequestKind.ON_DEMAND, t_r, t_r, o, d))
         k += 1
