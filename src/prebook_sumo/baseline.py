@@ -54,6 +54,7 @@ from prebook_sumo.config import Config
 from prebook_sumo.errors import ConfigError
 from prebook_sumo.model import RequestId, RequestKind, TripSpec, VehicleId
 from prebook_sumo.planning.schedule import make_trip
+from prebook_sumo.results.run_dir import config_inputs, run_folder
 from prebook_sumo.results.writers import RequestRecord, RunOutputs, StopRecord
 from prebook_sumo.simulation.loop import RunResult, build_network, initial_positions, load_requests
 from prebook_sumo.sumo.taxi import DISPATCHERS, ROUTING_ALGORITHMS, Customer, TaxiSession, TaxiSetup
@@ -457,13 +458,16 @@ def run_baseline(
     dispatch_period: float | None = None,
     dispatch_params: str = "",
     routing_algorithm: str = "dijkstra",
+    overwrite: bool = False,
 ) -> RunResult:
-    return BaselineRun(
-        cfg,
-        dispatcher,
-        output_dir,
-        progress=progress,
-        dispatch_period=dispatch_period,
-        dispatch_params=dispatch_params,
-        routing_algorithm=routing_algorithm,
-    ).run()
+    out = Path(output_dir or cfg.output.dir)
+    with run_folder(out, config_inputs(cfg), overwrite=overwrite, command=f"baseline {dispatcher}"):
+        return BaselineRun(
+            cfg,
+            dispatcher,
+            out,
+            progress=progress,
+            dispatch_period=dispatch_period,
+            dispatch_params=dispatch_params,
+            routing_algorithm=routing_algorithm,
+        ).run()

@@ -26,3 +26,11 @@ class DemandError(PrebookSumoError):
 
 class SimulationError(PrebookSumoError):
     """SUMO could not be started or driven."""
+
+
+class OutputError(PrebookSumoError):
+    """An output folder cannot be used: not empty, holds the run's inputs, not writable."""
+
+
+class RunFolderError(PrebookSumoError):
+    """A run folder given to a reader (audit, compare, report) is unfinished or damaged."""

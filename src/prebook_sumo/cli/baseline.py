@@ -17,7 +17,9 @@ import argparse
 import sys
 from pathlib import Path
 
+from prebook_sumo.cli.common import AUDITED_FILES, interrupted_message, report_run
 from prebook_sumo.errors import PrebookSumoError
+from prebook_sumo.results.run_dir import check_run_files, check_run_folder
 
 DISPATCHERS = ("greedy", "greedyClosest", "greedyShared", "routeExtension")  # = sumo.taxi.DISPATCHERS
 
@@ -65,6 +67,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         help="SUMO's --routing-algorithm for the dispatcher (default dijkstra, SUMO's default; CH is "
         "~20x faster on Manhattan but routes on edge weights refreshed every --weight-period)",
     )
+    b.add_argument(
+        "--overwrite", action="store_true", help="clear a non-empty output folder of an earlier run first"
+    )
     b.add_argument("--quiet", action="store_true", help="no progress bar")
     b.add_argument("--no-audit", action="store_true", help="skip the audit of the outputs")
     b.add_argument(
@@ -100,11 +105,11 @@ def cmd_baseline(args: argparse.Namespace) -> int:
             dispatch_period=args.dispatch_period,
             dispatch_params=args.dispatch_params,
             routing_algorithm=args.routing_algorithm,
+            overwrite=args.overwrite,
         )
     except KeyboardInterrupt:
-        print(f"interrupted: partial outputs in {out}", file=sys.stderr)
+        print(interrupted_message(out), file=sys.stderr)
         return 130
-    from prebook_sumo.cli.common import report_run
 
     return report_run(
         result.output_dir,
@@ -121,6 +126,9 @@ def cmd_compare(args: argparse.Namespace) -> int:
     missing = [str(d) for d in args.run_dirs if not Path(d).is_dir()]
     if missing:
         raise PrebookSumoError(f"not a folder: {', '.join(missing)}")
+    for d in args.run_dirs:
+        check_run_folder(d, allow_stopped=False)
+        check_run_files(d, AUDITED_FILES if not args.no_audit else ("config.resolved.yaml", "kpis.json"))
     table, files = write_comparison(args.run_dirs, args.output or Path("compare"), audit=not args.no_audit)
     print(to_markdown(table))
     print("written: " + ", ".join(str(p) for p in files.values()))

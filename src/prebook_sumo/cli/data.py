@@ -36,7 +36,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     """Add ``build-net``, ``demand`` and ``calibrate-fleet`` to the main CLI's subparsers."""
     c = subparsers.add_parser(
         "calibrate-fleet",
-        help="smallest fleet serving a target share of on-demand customers (0 % pre-booking)",
+        help="smallest fleet serving a target share of on-demand customers (0 %% pre-booking)",
     )
     c.add_argument("config", nargs="?", type=Path, help="scenario YAML (default: configs/demo.yaml)")
     c.add_argument("--min", dest="lo", type=int, default=5, help="smallest fleet size tried")

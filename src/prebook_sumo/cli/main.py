@@ -18,7 +18,7 @@ from pathlib import Path
 
 from prebook_sumo import __version__
 from prebook_sumo.cli import baseline, data, studies
-from prebook_sumo.cli.common import report_run
+from prebook_sumo.cli.common import audit_folder, interrupted_message, report_run
 from prebook_sumo.errors import PrebookSumoError
 
 log = logging.getLogger("prebook_sumo")
@@ -49,6 +49,9 @@ def build_parser() -> argparse.ArgumentParser:
         metavar="KEY=VALUE",
         help="override a config key by its dotted path, e.g. --set fleet.size=30 (repeatable)",
     )
+    run.add_argument(
+        "--overwrite", action="store_true", help="clear a non-empty output folder of an earlier run first"
+    )
     run.add_argument("--quiet", action="store_true", help="no progress bar")
     run.add_argument("--gui", action="store_true", help="run in sumo-gui over traci (needs a display)")
     run.add_argument("--no-audit", action="store_true", help="skip the audit of the outputs")
@@ -75,17 +78,21 @@ def _cmd_run(args: argparse.Namespace) -> int:
     cfg = load_config(args.config, args.overrides)
     out = args.output or cfg.output.dir
     try:
-        result = run(cfg, out, progress=not args.quiet and cfg.output.progress, gui=args.gui)
+        result = run(
+            cfg,
+            out,
+            progress=not args.quiet and cfg.output.progress,
+            gui=args.gui,
+            overwrite=args.overwrite,
+        )
     except KeyboardInterrupt:
-        print(f"interrupted: partial outputs in {out}", file=sys.stderr)
+        print(interrupted_message(out), file=sys.stderr)
         return 130
     return report_run(result.output_dir, result.kpis, label="", audit=not args.no_audit, strict=args.strict)
 
 
 def _cmd_audit(args: argparse.Namespace) -> int:
-    from prebook_sumo.results.audit import audit_run
-
-    report = audit_run(args.run_dir)
+    report = audit_folder(args.run_dir)
     print(report.summary(strict=args.strict))
     return 0 if (report.strict_ok if args.strict else report.ok) else 1
 
@@ -112,6 +119,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     logging.basicConfig(level=level, format="%(levelname)s %(name)s: %(message)s")
     try:
         return int(args.func(args))
+    except KeyboardInterrupt:  # before a run claimed its folder (e.g. while loading the net)
+        print("interrupted before any output was written", file=sys.stderr)
+        return 130
     except PrebookSumoError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2

@@ -52,6 +52,7 @@ from prebook_sumo.network.live_times import EdgeTimeSmoother, EtaCorrector
 from prebook_sumo.network.oracle import SumoNetwork, TravelTimeFactors, read_travel_time_factors
 from prebook_sumo.planning.operator import Operator
 from prebook_sumo.planning.schedule import Schedule, evaluate, make_trip
+from prebook_sumo.results.run_dir import config_inputs, run_folder
 from prebook_sumo.results.writers import RequestRecord, RunOutputs, StopRecord
 from prebook_sumo.sumo import StopPlacement, SumoSession
 from prebook_sumo.sumo.background import BackgroundDemand, prepare_background
@@ -747,6 +748,13 @@ class CoSimulation:
 
 
 def run(
-    cfg: Config, output_dir: Path | None = None, *, progress: bool | None = None, gui: bool = False
+    cfg: Config,
+    output_dir: Path | None = None,
+    *,
+    progress: bool | None = None,
+    gui: bool = False,
+    overwrite: bool = False,
 ) -> RunResult:
-    return CoSimulation(cfg, output_dir, progress=progress, gui=gui).run()
+    out = Path(output_dir or cfg.output.dir)
+    with run_folder(out, config_inputs(cfg), overwrite=overwrite, command="run"):
+        return CoSimulation(cfg, out, progress=progress, gui=gui).run()

@@ -67,7 +67,7 @@ def calibrate_fleet(
     def evaluate(n: int) -> FleetPoint:
         cfg: Config = load_config(config_path, [*overrides, "demand.prebooking_share=0", f"fleet.size={n}"])
         out = output / f"fleet_{n}"
-        k = run(cfg, out, progress=False).kpis
+        k = run(cfg, out, progress=False, overwrite=True).kpis
         od = k["by_kind"]["on_demand"]
         return FleetPoint(n, od["service_rate"] or 0.0, od["served"], od["requests"], out)
 

@@ -39,7 +39,7 @@ def run_horizon_study(
             k = json.loads(kpi_file.read_text())  # resumable: finished points are kept
         else:
             cfg = load_config(config, [*overrides, f"operator.t_short={t_short}", f"operator.t_rev={t_rev}"])
-            k = run(cfg, out, progress=False).kpis
+            k = run(cfg, out, progress=False, overwrite=True).kpis
         rows.append(
             {
                 "t_short": t_short,

@@ -37,9 +37,9 @@ from itertools import product
 from pathlib import Path
 from typing import Any
 
-import yaml
-
+from prebook_sumo.config import parse_yaml, read_text_file
 from prebook_sumo.errors import ConfigError
+from prebook_sumo.results.run_dir import RunState, read_marker
 
 GridValue = bool | int | float | str
 """A grid or ``set`` value: a YAML scalar (a config key takes no lists or mappings)."""
@@ -135,12 +135,7 @@ def _key(key: Any, where: str) -> str:
 def load_study(path: Path) -> StudySpec:
     """Read and validate a study YAML (structure only; see :func:`plan_runs` for the configs)."""
     path = Path(path)
-    if not path.is_file():
-        raise ConfigError(f"study file {path} does not exist")
-    try:
-        data = yaml.safe_load(path.read_text())
-    except yaml.YAMLError as exc:
-        raise ConfigError(f"study file {path} is not valid YAML: {exc}") from None
+    data = parse_yaml(read_text_file(path, "study file"), f"study file {path}")
     if not isinstance(data, dict):
         raise ConfigError(
             f"study file {path}: the top level must be a mapping with keys {', '.join(STUDY_KEYS)}"
@@ -259,9 +254,12 @@ def plan_runs(spec: StudySpec) -> list[RunTask]:
 
 
 def is_complete(run_dir: Path) -> bool:
-    """A run folder with a readable kpis.json of a run that was not interrupted."""
+    """A run folder whose ``run.json`` says complete, with a readable kpis.json of a run
+    that was not interrupted (a folder killed mid-run stays marked running)."""
     f = run_dir / KPI_FILE
     if not f.is_file() or (run_dir / ERROR_FILE).exists():
+        return False
+    if (read_marker(run_dir) or {}).get("status") != RunState.COMPLETE:
         return False
     try:
         kpis = json.loads(f.read_text())
