@@ -71,7 +71,7 @@ def _probe_once(
                 vid,
                 trip.route[-1],
                 pos=trip.arrival_pos,
-                laneIndex=0,
+                laneIndex=sess.stop_lane(trip.route[-1]),
                 duration=HOLD,
                 flags=PARKING,
                 startPos=max(0.0, trip.arrival_pos - STOP_LENGTH),

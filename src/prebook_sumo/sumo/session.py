@@ -27,6 +27,7 @@ from prebook_sumo.errors import SimulationError
 log = logging.getLogger(__name__)
 
 FLEET_VTYPE = "fleet"
+FLEET_VCLASS = "passenger"
 HOLD = 1.0e7  # "forever": stops are ended by resume()
 STOP_LENGTH = 8.0  # parking stop area before the stop position [m]
 PARKING = 1  # stop flag
@@ -77,6 +78,7 @@ class SumoProcess:
     def __init__(self) -> None:
         self._api: Any = None
         self._closed = False
+        self._stop_lanes: dict[str, int] = {}
 
     def _command(self) -> list[str]:
         raise NotImplementedError
@@ -128,6 +130,25 @@ class SumoProcess:
 
     def stops_started(self) -> tuple[str, ...]:
         return tuple(self.api.simulation.getStopStartingVehiclesIDList())
+
+    def stop_lane(self, edge: str) -> int:
+        """Index of the rightmost lane of ``edge`` that passenger cars may use: where fleet
+        vehicles stop. Lane 0 is not always it: a guessed sidewalk is lane 0 and refuses
+        cars ("not allowed to stop on lane ..._0")."""
+        lane = self._stop_lanes.get(edge)
+        if lane is None:
+            api = self.api
+            n = int(api.edge.getLaneNumber(edge))
+            lane = next((k for k in range(n) if _allows_cars(api, f"{edge}_{k}")), None)
+            if lane is None:
+                raise SimulationError(f"edge {edge!r} has no lane that passenger cars may use")
+            self._stop_lanes[edge] = lane
+        return lane
+
+
+def _allows_cars(api: Any, lane_id: str) -> bool:
+    allowed = api.lane.getAllowed(lane_id)  # empty: every class
+    return (not allowed or FLEET_VCLASS in allowed) and FLEET_VCLASS not in api.lane.getDisallowed(lane_id)
 
 
 class SumoSession(SumoProcess):
@@ -226,7 +247,7 @@ class SumoSession(SumoProcess):
             vid,
             at.edge,
             pos=at.offset,
-            laneIndex=0,
+            laneIndex=self.stop_lane(at.edge),
             duration=HOLD,
             flags=PARKING,
             startPos=max(0.0, at.offset - STOP_LENGTH),
@@ -272,7 +293,7 @@ class SumoSession(SumoProcess):
                     vid,
                     s.edge,
                     pos=s.offset,
-                    laneIndex=0,
+                    laneIndex=self.stop_lane(s.edge),
                     duration=HOLD,
                     flags=PARKING,
                     startPos=max(0.0, s.offset - STOP_LENGTH),
@@ -293,7 +314,7 @@ class SumoSession(SumoProcess):
         path = self.output_dir / "sumo_fleet.add.xml"
         path.write_text(
             "<additional>\n"
-            f'  <vType id="{FLEET_VTYPE}" vClass="passenger" personCapacity="4" speedDev="0" sigma="0" '
+            f'  <vType id="{FLEET_VTYPE}" vClass="{FLEET_VCLASS}" personCapacity="4" speedDev="0" sigma="0" '
             f'decel="{DECEL}"/>\n'
             f'  <edgeData id="fleet_edges" file="{self.output_dir / "edgedata.xml"}" '
             f'period="{self.edgedata_period:g}" excludeEmpty="true" withInternal="true"/>\n'

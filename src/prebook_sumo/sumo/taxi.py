@@ -190,7 +190,8 @@ class TaxiSession(SumoProcess):
         nxt = self._successor(last)
         if nxt is None:
             return False
-        length = float(self.api.lane.getLength(f"{nxt}_0"))
+        lane = self.stop_lane(nxt)
+        length = float(self.api.lane.getLength(f"{nxt}_{lane}"))
         pos = min(max(10.0, length / 2), length - 0.5)
         try:
             v.setRoute(vid, [last, nxt])
@@ -198,7 +199,7 @@ class TaxiSession(SumoProcess):
                 vid,
                 nxt,
                 pos=pos,
-                laneIndex=0,
+                laneIndex=lane,
                 duration=IDLE_HOLD,
                 flags=PARKING,
                 startPos=max(0.0, pos - 8.0),
