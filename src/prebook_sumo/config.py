@@ -478,7 +478,8 @@ def _check_range(value: float, key: str, meta: Any, ctx: _Ctx) -> None:
     if hi is not None:
         allowed += f"{' and ' if allowed else ''}<= {hi:g}"
     if (lo is not None and (value < lo or (lo_open and value == lo))) or (hi is not None and value > hi):
-        raise ConfigError(f"{ctx.at(key)} = {value!r} is out of range; it must be {allowed}")
+        shown = f"{value:g}" if isinstance(value, float) else repr(value)
+        raise ConfigError(f"{ctx.at(key)} = {shown} is out of range; it must be {allowed}")
 
 
 def _check_cross_fields(cfg: Config, ctx: _Ctx) -> None:

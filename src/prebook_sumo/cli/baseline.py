@@ -18,7 +18,7 @@ import sys
 from pathlib import Path
 
 from prebook_sumo.cli.common import AUDITED_FILES, interrupted_message, report_run
-from prebook_sumo.errors import PrebookSumoError
+from prebook_sumo.errors import ConfigError, PrebookSumoError
 from prebook_sumo.results.run_dir import check_run_files, check_run_folder
 
 DISPATCHERS = ("greedy", "greedyClosest", "greedyShared", "routeExtension")  # = sumo.taxi.DISPATCHERS
@@ -95,6 +95,12 @@ def cmd_baseline(args: argparse.Namespace) -> int:
     from prebook_sumo.config import load_config
 
     cfg = load_config(args.config, args.overrides)
+    window = cfg.simulation.end - cfg.simulation.start
+    if args.dispatch_period is not None and not 0 < args.dispatch_period <= window:
+        raise ConfigError(
+            f"--dispatch-period {args.dispatch_period:g} must be a number of seconds > 0 and at most the "
+            f"simulated window ({window:g} s)"
+        )
     out = args.output or Path(f"{cfg.output.dir}_sumo_{args.dispatcher}")
     try:
         result = run_baseline(

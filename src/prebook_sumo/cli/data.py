@@ -158,6 +158,12 @@ def run_demand(args: argparse.Namespace) -> int:
         trips_to_requests,
     )
 
+    if not 0 < args.fraction <= 1:  # NaN fails every comparison
+        raise DemandError(f"--fraction {args.fraction:g}: must be a share in (0, 1]")
+    if not 0 <= args.prebooked_share <= 1:
+        raise DemandError(f"--prebooked-share {args.prebooked_share:g}: must be a share in [0, 1]")
+    if not 0 < args.max_snap < 1e5:
+        raise DemandError(f"--max-snap {args.max_snap:g}: must be a distance in metres > 0")
     t0 = time.perf_counter()
     rng = random.Random(args.seed)
     zones = TaxiZones(args.zones, borough=args.borough)
@@ -251,6 +257,9 @@ def run_calibrate_fleet(args: argparse.Namespace) -> int:
 def run_horizon(args: argparse.Namespace) -> int:
     from prebook_sumo.studies.horizons import run_horizon_study
 
+    bad = [v for v in args.values if not 0 <= v <= 7 * 86400]  # NaN fails every comparison
+    if bad:
+        raise DemandError(f"--values {bad[0]:g}: horizons must be seconds between 0 and 604800")
     table = run_horizon_study(args.config, list(args.overrides), args.output, args.values)
     print(table.to_string(index=False))
     print(f"table and heat maps in {args.output}")

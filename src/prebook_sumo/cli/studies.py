@@ -47,6 +47,8 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
     spec = load_study(args.study)
     if args.output is not None:
         spec = dataclasses.replace(spec, output=args.output.resolve())
+    if args.workers is not None and args.workers < 1:
+        raise ConfigError(f"--workers {args.workers}: must be at least 1")
     if args.ray is not None and args.workers is not None:
         raise ConfigError("--workers is for local runs; with --ray the cluster decides (one CPU per run)")
     if args.dry_run:

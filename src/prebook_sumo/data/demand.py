@@ -141,6 +141,8 @@ def read_requests(path: Path, *, edge_lengths: dict[str, float] | None = None) -
             out.append(req)
     except csv.Error as exc:
         raise DemandError(f"request file {path}, line {reader.line_num}: not valid CSV ({exc})") from None
+    if not out:
+        raise DemandError(f"request file {path} has a header but no request rows")
     return sorted(out, key=lambda r: (r.request_time, r.earliest_pickup, r.id))
 
 

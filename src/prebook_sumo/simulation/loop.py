@@ -757,4 +757,8 @@ def run(
 ) -> RunResult:
     out = Path(output_dir or cfg.output.dir)
     with run_folder(out, config_inputs(cfg), overwrite=overwrite, command="run"):
-        return CoSimulation(cfg, out, progress=progress, gui=gui).run()
+        sim = CoSimulation(cfg, out, progress=progress, gui=gui)
+        try:
+            return sim.run()
+        finally:  # a failure before the loop's own try (e.g. a bad background file)
+            sim.outputs.close()
