@@ -198,10 +198,14 @@ CASES: list[Case] = [
     override("set_huge_fleet", r"--set fleet\.size = 10000000 is out of range", "fleet.size=10000000"),
     override(
         "set_delta_t_longer_than_run",
-        r"--set operator\.delta_t = 7200 s is longer than",
+        r"--set operator\.delta_t: operator\.delta_t = 7200 s is longer than",
         "operator.delta_t=7200",
     ),
-    override("set_end_before_start", r"--set simulation\.end = 0 must be after", "simulation.end=0"),
+    override(
+        "set_end_before_start",
+        r"--set simulation\.end: simulation\.end = 0 must be after",
+        "simulation.end=0",
+    ),
     override("set_no_equals", r"--set 'fleet': expected key\.path=value", "fleet"),
     override("set_empty_key", r"--set '=3': expected key\.path=value", "=3"),
     override("set_double_dot", r"'fleet\.\.size' is not a dotted key path", "fleet..size=3"),
@@ -213,7 +217,11 @@ CASES: list[Case] = [
         r"--set operator\.repositioning = 'maybe' must be true",
         "operator.repositioning=maybe",
     ),
-    override("set_t_rev_below_t_short", r"--set operator\.t_rev = 10 must be >=", "operator.t_rev=10"),
+    override(
+        "set_t_rev_below_t_short",
+        r"--set operator\.t_rev: operator\.t_rev = 10 must be >=",
+        "operator.t_rev=10",
+    ),
     override("set_fleet_zero", r"--set fleet\.size = 0 is out of range", "fleet.size=0"),
     override("set_negative_seed", r"--set simulation\.seed = -1 is out of range", "simulation.seed=-1"),
     override(
@@ -224,7 +232,7 @@ CASES: list[Case] = [
     ),
     override(
         "set_file_source_without_file",
-        r"--set demand\.source = file needs demand\.file",
+        r"--set demand\.source: demand\.source = file needs demand\.file",
         "demand.source=file",
     ),
     override(

@@ -485,28 +485,38 @@ def _check_range(value: float, key: str, meta: Any, ctx: _Ctx) -> None:
 def _check_cross_fields(cfg: Config, ctx: _Ctx) -> None:
     sim, op, dem, net = cfg.simulation, cfg.operator, cfg.demand, cfg.network
     at = ctx.at
+
+    def blame(*keys: str) -> str:
+        """A check of two keys blames the one a --set changed, else the file."""
+        hit = next((k for k in keys if at(k).startswith("--set")), None)
+        return f"--set {hit}: " if hit else f"{ctx.source}: "
+
     if sim.end <= sim.start:
         raise ConfigError(
-            f"{at('simulation.end')} = {sim.end:g} must be after simulation.start = {sim.start:g}"
+            f"{blame('simulation.end', 'simulation.start')}simulation.end = {sim.end:g} must be after "
+            f"simulation.start = {sim.start:g}"
         )
     window = sim.end - sim.start
     if op.t_rev < op.t_short:
         raise ConfigError(
-            f"{at('operator.t_rev')} = {op.t_rev:g} must be >= operator.t_short = {op.t_short:g}"
+            f"{blame('operator.t_rev', 'operator.t_short')}operator.t_rev = {op.t_rev:g} must be >= "
+            f"operator.t_short = {op.t_short:g}"
         )
     if op.delta_t < sim.step_length:
         raise ConfigError(
-            f"{at('operator.delta_t')} = {op.delta_t:g} must be >= simulation.step_length = "
-            f"{sim.step_length:g}"
+            f"{blame('operator.delta_t', 'simulation.step_length')}operator.delta_t = {op.delta_t:g} must "
+            f"be >= simulation.step_length = {sim.step_length:g}"
         )
     if op.delta_t > window:
         raise ConfigError(
-            f"{at('operator.delta_t')} = {op.delta_t:g} s is longer than the simulated window "
-            f"(simulation.end - simulation.start = {window:g} s): the operator would plan at most once"
+            f"{blame('operator.delta_t', 'simulation.end', 'simulation.start')}operator.delta_t = "
+            f"{op.delta_t:g} s is longer than the simulated window (simulation.end - simulation.start = "
+            f"{window:g} s): the operator would plan at most once"
         )
     if sim.step_length > window:
         raise ConfigError(
-            f"{at('simulation.step_length')} = {sim.step_length:g} s is longer than the simulated window "
+            f"{blame('simulation.step_length', 'simulation.end', 'simulation.start')}"
+            f"simulation.step_length = {sim.step_length:g} s is longer than the simulated window "
             f"({window:g} s)"
         )
     _check_input_file(net.net_file, "network.net_file", at)
@@ -522,7 +532,10 @@ def _check_cross_fields(cfg: Config, ctx: _Ctx) -> None:
             )
     if dem.source == "file":
         if dem.file is None:
-            raise ConfigError(f"{at('demand.source')} = file needs demand.file (a request CSV)")
+            raise ConfigError(
+                f"{blame('demand.source', 'demand.file')}demand.source = file needs demand.file "
+                "(a request CSV)"
+            )
         _check_input_file(dem.file, "demand.file", at)
 
 
