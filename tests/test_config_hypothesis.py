@@ -22,11 +22,11 @@ from prebook_sumo.config import (
     config_to_dict,
     describe_keys,
     load_config,
-    parse_yaml,
 )
 from prebook_sumo.data.demand import COLUMNS, ID_PATTERN, read_requests
 from prebook_sumo.errors import ConfigError, DemandError
 from prebook_sumo.model import RequestKind
+from prebook_sumo.yaml_input import parse_yaml
 
 from conftest import DEMO_CONFIG
 

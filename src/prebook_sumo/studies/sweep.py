@@ -37,9 +37,9 @@ from itertools import product
 from pathlib import Path
 from typing import Any
 
-from prebook_sumo.config import parse_yaml, read_text_file
 from prebook_sumo.errors import ConfigError
 from prebook_sumo.results.run_dir import RunState, read_marker
+from prebook_sumo.yaml_input import parse_yaml, read_text_file
 
 GridValue = bool | int | float | str
 """A grid or ``set`` value: a YAML scalar (a config key takes no lists or mappings)."""

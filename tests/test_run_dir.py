@@ -1,0 +1,84 @@
+"""Output folders: claimed before a run writes, cleared only with --overwrite, marked in
+run.json (running -> complete / stopped), and checked by the readers."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from prebook_sumo.cli import main
+from prebook_sumo.config import load_config
+from prebook_sumo.errors import OutputError, RunFolderError
+from prebook_sumo.results.run_dir import MARKER, RunState, check_run_folder, read_marker, run_folder
+from prebook_sumo.simulation.loop import run
+from prebook_sumo.studies.sweep import is_complete
+
+from conftest import DEMO_CONFIG
+
+SHORT = ["simulation.end=300", "fleet.size=3", "operator.online=insertion"]
+
+
+def test_run_marks_complete_and_refuses_reuse(tmp_path: Path):
+    """A finished run says complete; a second run needs overwrite, which clears stale files."""
+    cfg = load_config(DEMO_CONFIG, SHORT)
+    out = tmp_path / "out"
+    run(cfg, out, progress=False)
+    marker = read_marker(out)
+    assert marker is not None and marker["status"] == "complete" and "finished" in marker
+    assert is_complete(out)
+    (out / "background.rou.xml").write_text("<routes/>\n")  # what an earlier run may leave
+    with pytest.raises(OutputError, match="is not empty"):
+        run(cfg, out, progress=False)
+    run(cfg, out, progress=False, overwrite=True)
+    assert not (out / "background.rou.xml").exists()
+    assert read_marker(out)["status"] == "complete"
+
+
+def test_interrupted_block_marks_stopped_with_reason(tmp_path: Path):
+    """However the run inside ends, run.json says stopped and why."""
+    with pytest.raises(KeyboardInterrupt), run_folder(tmp_path / "a", []):
+        raise KeyboardInterrupt
+    assert read_marker(tmp_path / "a")["status"] == RunState.STOPPED
+    with pytest.raises(RuntimeError), run_folder(tmp_path / "b", []):
+        raise RuntimeError("SUMO said no")
+    marker = read_marker(tmp_path / "b")
+    assert marker["status"] == "stopped" and "SUMO said no" in marker["reason"]
+    with pytest.raises(RunFolderError, match="stopped run"):
+        check_run_folder(tmp_path / "b", allow_stopped=False)
+
+
+def test_folder_still_running_is_not_complete(tmp_path: Path):
+    """A folder left marked running (killed hard) is neither audited nor skipped by a sweep."""
+    out = tmp_path / "killed"
+    out.mkdir()
+    (out / "kpis.json").write_text(json.dumps({"served": 1}))
+    (out / MARKER).write_text(json.dumps({"status": "running", "pid": 12345}))
+    assert not is_complete(out)
+    with pytest.raises(RunFolderError, match="marked running"):
+        check_run_folder(out)
+
+
+def test_sweep_bookkeeping_does_not_count_as_content(tmp_path: Path):
+    """A sweep writes point.json before its run starts: the folder is still fresh."""
+    out = tmp_path / "r"
+    out.mkdir()
+    (out / "point.json").write_text("{}")
+    with run_folder(out, []):
+        pass
+    assert (out / "point.json").is_file() and read_marker(out)["status"] == "complete"
+
+
+def test_sigterm_during_start_up_claims_nothing(tmp_path: Path, monkeypatch, capsys):
+    """Interrupted while the config loads: exit 130, no folder, no 'partial outputs' claim."""
+
+    def interrupted(*args: object, **kwargs: object) -> None:
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr("prebook_sumo.config.load_config", interrupted)
+    out = tmp_path / "never"
+    assert main(["run", "--quiet", "--output", str(out)]) == 130
+    err = capsys.readouterr().err
+    assert "before any output was written" in err and "partial outputs" not in err
+    assert not out.exists()
