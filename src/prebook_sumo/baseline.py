@@ -55,6 +55,7 @@ from tqdm import tqdm
 from prebook_sumo.config import Config
 from prebook_sumo.errors import ConfigError
 from prebook_sumo.model import RequestId, RequestKind, RequestStatus, StopEvent, TripSpec, VehicleId
+from prebook_sumo.results.run_dir import config_inputs, run_folder
 from prebook_sumo.results.writers import RunFiles, RunStats
 from prebook_sumo.scenario import Scenario
 from prebook_sumo.simulation.ledger import Ledger
@@ -456,13 +457,17 @@ def run_baseline(
     dispatch_period: float | None = None,
     dispatch_params: str = "",
     routing_algorithm: str = "dijkstra",
+    overwrite: bool = False,
 ) -> RunResult:
-    return BaselineRun(
-        cfg,
-        dispatcher,
-        output_dir,
-        progress=progress,
-        dispatch_period=dispatch_period,
-        dispatch_params=dispatch_params,
-        routing_algorithm=routing_algorithm,
-    ).run()
+    config = cfg.cfg if isinstance(cfg, Scenario) else cfg
+    out = Path(output_dir or config.output.dir)
+    with run_folder(out, config_inputs(config), overwrite=overwrite, command=f"baseline {dispatcher}"):
+        return BaselineRun(
+            cfg,
+            dispatcher,
+            out,
+            progress=progress,
+            dispatch_period=dispatch_period,
+            dispatch_params=dispatch_params,
+            routing_algorithm=routing_algorithm,
+        ).run()

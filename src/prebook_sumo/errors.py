@@ -42,6 +42,9 @@ class RunStopped(SimulationError):
         self.exit_code = exit_code
 
 
+class OutputError(PrebookSumoError):
+    """An output folder cannot be used: not empty, holds the run's inputs, not writable."""
+
+
 class RunFolderError(PrebookSumoError):
-    """A run folder given to ``audit`` (or read back otherwise) lacks a file or holds a
-    damaged one; the message names the file and what is wrong with it."""
+    """A run folder given to a reader (audit, compare, report) is unfinished or damaged."""

@@ -40,6 +40,7 @@ from prebook_sumo.model import (
 )
 from prebook_sumo.planning.operator import Operator
 from prebook_sumo.planning.schedule import Schedule, evaluate, make_trip
+from prebook_sumo.results.run_dir import config_inputs, run_folder
 from prebook_sumo.results.writers import RunFiles, StopReason, requests_frame, stops_frame
 from prebook_sumo.scenario import Scenario
 from prebook_sumo.simulation.commands import (
@@ -418,9 +419,20 @@ class CoSimulation:
 
 
 def run(
-    cfg: Config | Scenario, output_dir: Path | None = None, *, progress: bool | None = None, gui: bool = False
+    cfg: Config | Scenario,
+    output_dir: Path | None = None,
+    *,
+    progress: bool | None = None,
+    gui: bool = False,
+    overwrite: bool = False,
 ) -> RunResult:
-    """Run a scenario (or a config's scenario) to its end and write its run folder."""
-    with CoSimulation(cfg, output_dir, progress=progress, gui=gui) as sim:
+    """Run a scenario (or a config's scenario) to its end in a freshly claimed run folder
+    (``run.json`` says ``complete`` or ``stopped``; see :mod:`prebook_sumo.results.run_dir`)."""
+    config = cfg.cfg if isinstance(cfg, Scenario) else cfg
+    out = Path(output_dir or config.output.dir)
+    with (
+        run_folder(out, config_inputs(config), overwrite=overwrite, command="run"),
+        CoSimulation(cfg, out, progress=progress, gui=gui) as sim,
+    ):
         sim.run()
         return sim.finish()
