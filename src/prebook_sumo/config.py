@@ -197,6 +197,12 @@ class OperatorConfig:
 class OutputConfig:
     dir: Path = _f(Path("../output/demo"), "run output folder")
     edgedata_period: float = _f(900.0, "aggregation period of SUMO edgeData [s]", **_range(1))
+    fcd_period: float = _f(
+        0.0,
+        "period of the fleet-only FCD output fcd_fleet.xml.gz (positions for the report's animated "
+        "fleet map; lon/lat on geo-referenced nets) [s]; 0 = off",
+        **_range(0),
+    )
     progress: bool = _f(True, "show a progress bar over simulated time")
 
 

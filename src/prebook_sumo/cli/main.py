@@ -53,6 +53,7 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--gui", action="store_true", help="run in sumo-gui over traci (needs a display)")
     run.add_argument("--no-audit", action="store_true", help="skip the audit of the outputs")
     run.add_argument("--strict", action="store_true", help="a broken promise fails the audit too")
+    run.add_argument("--no-report", action="store_true", help="do not write report.html (plots and maps)")
     run.set_defaults(func=_cmd_run)
 
     audit = sub.add_parser("audit", help="check a run folder: constraints, promises, fleet km")
@@ -79,7 +80,12 @@ def _cmd_run(args: argparse.Namespace) -> int:
     except KeyboardInterrupt:
         print(f"interrupted: partial outputs in {out}", file=sys.stderr)
         return 130
-    return report_run(result.output_dir, result.kpis, label="", audit=not args.no_audit, strict=args.strict)
+    code = report_run(result.output_dir, result.kpis, label="", audit=not args.no_audit, strict=args.strict)
+    if not args.no_report:
+        from prebook_sumo.results.report import write_run_report
+
+        print(f"report: {write_run_report(result.output_dir).path}")
+    return code
 
 
 def _cmd_audit(args: argparse.Namespace) -> int:

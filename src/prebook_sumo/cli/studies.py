@@ -31,8 +31,15 @@ def register(sub: Any) -> None:
     sw.add_argument("--dry-run", action="store_true", help="validate every run's config and list the runs")
     sw.set_defaults(func=_cmd_sweep)
 
-    rp = sub.add_parser("report", help="study table, figures and report.html of a study folder")
-    rp.add_argument("study_dir", type=Path, help="the study's output folder (the one holding runs/)")
+    rp = sub.add_parser(
+        "report", help="report.html of a run folder (plots, maps) or of a study folder (table, figures)"
+    )
+    rp.add_argument(
+        "study_dir",
+        type=Path,
+        metavar="DIR",
+        help="a run's output folder, or a study's output folder (the one holding runs/)",
+    )
     rp.set_defaults(func=_cmd_report)
 
 
@@ -81,8 +88,14 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
 
 
 def _cmd_report(args: argparse.Namespace) -> int:
+    from prebook_sumo.results.report import is_run_dir, write_run_report
     from prebook_sumo.studies.report import make_report
 
+    if is_run_dir(args.study_dir) and not (args.study_dir / "runs").is_dir():
+        page = write_run_report(args.study_dir)
+        extra = f"; geo outputs {', '.join(p.name for p in page.extra_files)}" if page.extra_files else ""
+        print(f"report {page.path}{extra}")
+        return 0
     report = make_report(args.study_dir)
     print(
         f"{report.done} of {report.runs} runs completed; {len(report.figures)} figures; report {report.path}"

@@ -52,6 +52,7 @@ from prebook_sumo.network.live_times import EdgeTimeSmoother, EtaCorrector
 from prebook_sumo.network.oracle import SumoNetwork, TravelTimeFactors, read_travel_time_factors
 from prebook_sumo.planning.operator import Operator
 from prebook_sumo.planning.schedule import Schedule, evaluate, make_trip
+from prebook_sumo.results.repositionings import REPOSITIONINGS_FILE, RepositionRow, write_repositionings
 from prebook_sumo.results.writers import RequestRecord, RunOutputs, StopRecord
 from prebook_sumo.sumo import StopPlacement, SumoSession
 from prebook_sumo.sumo.background import BackgroundDemand, prepare_background
@@ -214,6 +215,7 @@ class CoSimulation:
         self.push_errors = 0
         self.teleports = 0
         self.repositionings = 0
+        self.reposition_log: list[RepositionRow] = []
         self.suboptimal_batches = 0
         self._repositioned_for: set[RequestId] = set()
 
@@ -235,6 +237,7 @@ class CoSimulation:
             step_length=sim.step_length,
             seed=sim.seed,
             edgedata_period=cfg.output.edgedata_period,
+            fcd_period=cfg.output.fcd_period,
             route_files=(self.background.route_file,) if self.background else (),
             scale=self.background.scale if self.background else 1.0,
             gui=self.gui,
@@ -330,6 +333,8 @@ class CoSimulation:
             extra=self._extra_kpis(),
             fleet_ids=self.fleet_ids,
         )
+        if self.reposition_log:
+            write_repositionings(self.output_dir / REPOSITIONINGS_FILE, self.reposition_log)
         if interrupted:
             raise KeyboardInterrupt
         return RunResult(self.output_dir, kpis)
@@ -574,6 +579,15 @@ class CoSimulation:
             veh.sumo_groups, veh.sumo_group_pos = [[]], [move.target]
             veh.leave_by = move.leave_by
             self.repositionings += 1
+            self.reposition_log.append(
+                RepositionRow(
+                    veh.id,
+                    t,
+                    move.target.edge,
+                    move.target.offset,
+                    self.network.travel_time(start, move.target, t),
+                )
+            )
 
     def _apply(self, t: float, states: Sequence[VehicleState], plans: dict[VehicleId, Schedule]) -> None:
         by_id = {s.id: s for s in states}

@@ -167,6 +167,13 @@ def make_report(study_dir: Path) -> Report:
             "<h3>Mean over seeds</h3>",
             f"<div class='scroll'>{_table_html(means[cols])}</div>",
         ]
+    pages = sorted((study_dir / RUNS_DIR).glob(f"*/{REPORT_FILE}"))
+    if pages:
+        links = " · ".join(
+            f"<a href='{html.escape(p.relative_to(study_dir).as_posix())}'>{html.escape(p.parent.name)}</a>"
+            for p in pages
+        )
+        parts += ["<h3>Run pages (plots and maps of each run)</h3>", f"<p>{links}</p>"]
     if len(failed_rows):
         parts += ["<h3>Failed / incomplete runs</h3>", _table_html(failed_rows[["run", "status", "error"]])]
     parts.append("<h2>Figures</h2>")

@@ -285,6 +285,7 @@ def execute_task(task: RunTask) -> RunOutcome:
     """Run one task in the current process: a failure is written to ``error.txt`` and returned,
     never raised (a KeyboardInterrupt is: the run's partial outputs say ``interrupted``)."""
     from prebook_sumo.config import load_config
+    from prebook_sumo.results.report import write_run_report
     from prebook_sumo.simulation.loop import run
 
     if task.run_dir.exists():
@@ -295,6 +296,7 @@ def execute_task(task: RunTask) -> RunOutcome:
     try:
         cfg = load_config(task.base, task.overrides)
         run(cfg, task.run_dir, progress=False)
+        write_run_report(task.run_dir)  # the run's own page, linked from the study's
     except Exception as exc:  # isolate the run: report it, let the others go on
         (task.run_dir / ERROR_FILE).write_text(traceback.format_exc())
         return RunOutcome(

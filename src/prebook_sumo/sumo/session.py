@@ -14,8 +14,10 @@ its route (where SUMO would remove it).
 
 from __future__ import annotations
 
+import gzip
 import logging
 import os
+import re
 import shutil
 from dataclasses import dataclass
 from pathlib import Path
@@ -31,6 +33,7 @@ HOLD = 1.0e7  # "forever": stops are ended by resume()
 STOP_LENGTH = 8.0  # parking stop area before the stop position [m]
 PARKING = 1  # stop flag
 DECEL = 4.5  # m/s^2 of the fleet vType, used to find a point the vehicle can still brake for
+FCD_FILE = "fcd_fleet.xml.gz"  # fleet-only FCD (output.fcd_period > 0)
 
 
 @dataclass(frozen=True, slots=True)
@@ -49,6 +52,16 @@ class SumoState:
 class StopPlacement:
     edge: str
     offset: float
+
+
+def net_is_geo(net_file: Path) -> bool:
+    """Whether a SUMO net is geo-referenced (its ``<location>`` has a projection), read
+    from the file's head without loading the net."""
+    opener = gzip.open if str(net_file).endswith(".gz") else open
+    with opener(net_file, "rt", encoding="utf-8", errors="replace") as fh:
+        head = fh.read(1 << 16)
+    m = re.search(r'<location[^>]*projParameter="([^"]*)"', head)
+    return m is not None and m.group(1).strip() not in ("", "!")
 
 
 def run_output_options(output_dir: Path) -> list[str]:
@@ -145,6 +158,7 @@ class SumoSession(SumoProcess):
         step_length: float,
         seed: int,
         edgedata_period: float,
+        fcd_period: float = 0.0,
         extra_additional: tuple[Path, ...] = (),
         route_files: tuple[Path, ...] = (),
         scale: float = 1.0,
@@ -157,6 +171,7 @@ class SumoSession(SumoProcess):
         self.step_length = step_length
         self.seed = seed
         self.edgedata_period = edgedata_period
+        self.fcd_period = fcd_period
         self.extra_additional = extra_additional
         self.route_files = route_files
         self.scale = scale
@@ -190,6 +205,17 @@ class SumoSession(SumoProcess):
             # background traffic; --scale applies to loaded demand only, not to the fleet
             # (inserted through the API)
             cmd += ["--route-files", ",".join(str(p) for p in self.route_files), "--scale", f"{self.scale:g}"]
+        if self.fcd_period > 0:
+            # fleet only: the fleet vType carries the FCD device (the probability stays 0)
+            cmd += [
+                "--fcd-output",
+                str(self.output_dir / FCD_FILE),
+                "--device.fcd.period",
+                f"{self.fcd_period:g}",
+            ]
+            cmd += ["--fcd-output.attributes", "x,y,speed"]
+            if net_is_geo(self.net_file):
+                cmd += ["--fcd-output.geo", "true"]
         return cmd
 
     def teleports(self, fleet: set[str] | None = None) -> int:
@@ -294,7 +320,9 @@ class SumoSession(SumoProcess):
         path.write_text(
             "<additional>\n"
             f'  <vType id="{FLEET_VTYPE}" vClass="passenger" personCapacity="4" speedDev="0" sigma="0" '
-            f'decel="{DECEL}"/>\n'
+            f'decel="{DECEL}">\n'
+            + ('    <param key="has.fcd.device" value="true"/>\n' if self.fcd_period > 0 else "")
+            + "  </vType>\n"
             f'  <edgeData id="fleet_edges" file="{self.output_dir / "edgedata.xml"}" '
             f'period="{self.edgedata_period:g}" excludeEmpty="true" withInternal="true"/>\n'
             # the fleet alone, for traffic-impact studies with background traffic

@@ -1,0 +1,125 @@
+// The report's animated fleet map: deck.gl (inlined, gzip+base64) drawing the run's net
+// as the base layer and the fleet's FCD traces as a trips layer coloured by fleet state.
+// No network access: deck.gl is decompressed in the page and loaded from a blob URL.
+(function () {
+  "use strict";
+  const status = document.getElementById("fleetmap-status");
+  function fail(msg) {
+    status.textContent = msg;
+  }
+  async function loadDeck() {
+    const b64 = document.getElementById("deckgl-gz").textContent.trim();
+    const bin = atob(b64);
+    const bytes = new Uint8Array(bin.length);
+    for (let i = 0; i < bin.length; i++) bytes[i] = bin.charCodeAt(i);
+    const stream = new Blob([bytes]).stream().pipeThrough(new DecompressionStream("gzip"));
+    const text = await new Response(stream).text();
+    const url = URL.createObjectURL(new Blob([text], { type: "text/javascript" }));
+    await new Promise((resolve, reject) => {
+      const s = document.createElement("script");
+      s.src = url;
+      s.onload = resolve;
+      s.onerror = () => reject(new Error("deck.gl did not load"));
+      document.head.appendChild(s);
+    });
+  }
+  function fmtTime(sec) {
+    const s = Math.max(0, Math.floor(sec));
+    const h = Math.floor(s / 3600), m = Math.floor((s % 3600) / 60), r = s % 60;
+    return String(h).padStart(2, "0") + ":" + String(m).padStart(2, "0") + ":" + String(r).padStart(2, "0");
+  }
+  async function main() {
+    const D = JSON.parse(document.getElementById("fleetmap-data").textContent);
+    if (typeof DecompressionStream === "undefined") {
+      fail("This browser cannot decompress the inlined map library (DecompressionStream); use a current browser.");
+      return;
+    }
+    await loadDeck();
+    const el = document.getElementById("fleetmap");
+    const width = el.clientWidth, height = el.clientHeight;
+    const [x0, y0, x1, y1] = D.bounds;
+    let views, viewState;
+    if (D.geo) {
+      views = new deck.MapView({ repeat: false });
+      const vp = new deck.WebMercatorViewport({ width, height }).fitBounds([[x0, y0], [x1, y1]], { padding: 20 });
+      viewState = { longitude: vp.longitude, latitude: vp.latitude, zoom: vp.zoom, pitch: 0, bearing: 0 };
+    } else {
+      views = new deck.OrthographicView({ flipY: false });
+      const zoom = Math.log2(Math.min(width / Math.max(x1 - x0, 1), height / Math.max(y1 - y0, 1)) * 0.95);
+      viewState = { target: [(x0 + x1) / 2, (y0 + y1) / 2, 0], zoom: zoom, minZoom: zoom - 3, maxZoom: zoom + 8 };
+    }
+    const coord = D.geo ? deck.COORDINATE_SYSTEM.LNGLAT : deck.COORDINATE_SYSTEM.CARTESIAN;
+    const kmax = Math.max(1e-9, ...D.net.map((d) => d.k));
+    const netLayer = new deck.PathLayer({
+      id: "net",
+      data: D.net,
+      coordinateSystem: coord,
+      getPath: (d) => d.p,
+      getColor: (d) => (d.k > 0 ? [120, 120, 120, 80 + Math.round(140 * Math.sqrt(d.k / kmax))] : [200, 200, 200, 255]),
+      getWidth: (d) => 1 + 2 * Math.sqrt(d.k / kmax),
+      widthUnits: "pixels",
+    });
+    const colors = D.states.map((s) => s.rgb);
+    const trailLength = D.trail;
+    let t = 0, playing = true, last = performance.now();
+    const slider = document.getElementById("fleetmap-time");
+    const clock = document.getElementById("fleetmap-clock");
+    const button = document.getElementById("fleetmap-play");
+    const speedSel = document.getElementById("fleetmap-speed");
+    slider.max = String(D.duration);
+    function layers() {
+      return [
+        netLayer,
+        new deck.TripsLayer({
+          id: "fleet",
+          data: D.trips,
+          coordinateSystem: coord,
+          getPath: (d) => d.p,
+          getTimestamps: (d) => d.t,
+          getColor: (d) => d.s.map((s) => colors[s]),
+          currentTime: t,
+          trailLength: trailLength,
+          fadeTrail: true,
+          capRounded: true,
+          jointRounded: true,
+          getWidth: 4,
+          widthUnits: "pixels",
+          widthMinPixels: 3,
+        }),
+      ];
+    }
+    const map = new deck.Deck({
+      parent: el,
+      views: views,
+      initialViewState: viewState,
+      controller: true,
+      layers: layers(),
+    });
+    function frame(now) {
+      const dt = (now - last) / 1000;
+      last = now;
+      if (playing) {
+        t += dt * Number(speedSel.value);
+        if (t > D.duration) t = 0;
+        slider.value = String(t);
+      }
+      clock.textContent = fmtTime(D.start + t);
+      map.setProps({ layers: layers() });
+      requestAnimationFrame(frame);
+    }
+    slider.addEventListener("input", () => {
+      t = Number(slider.value);
+    });
+    button.addEventListener("click", () => {
+      playing = !playing;
+      button.textContent = playing ? "pause" : "play";
+    });
+    status.textContent = "";
+    window.fleetmapReady = true;
+    requestAnimationFrame(frame);
+  }
+  main().catch((err) => {
+    fail("The animated map could not be drawn: " + err.message);
+    console.error(err);
+  });
+})();
