@@ -229,8 +229,15 @@ def test_report_embeds_table_figures_and_versions(local_study: tuple[Path, objec
     assert "size=10__seed=2" in page and "libsumo" in page and "ortools" in page
     assert "fleet.size" in page  # the grid
     assert "Mean over seeds" in page
+    # each run wrote its own page, and the study page links all four
+    assert page.count("/report.html'") == 4
+    assert all((out / "runs" / name / "report.html").is_file() for name in table_runs(out))
     means = pd.read_csv(out / "study_table_mean.csv")
     assert list(means["fleet.size"]) == [5, 10] and (means["n_seeds"] == 2).all()
+
+
+def table_runs(out: Path) -> list[str]:
+    return list(write_table(out).runs["run"])
 
 
 def _hook_csv(tmp: Path) -> Path:

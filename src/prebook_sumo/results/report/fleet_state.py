@@ -9,8 +9,11 @@ occupancy after it, and ``plan_time``: when the plan that led there was made), a
   arrival (a vehicle whose next stop was planned only later stood idle until then),
   *repositioning* from a move's time for its planned duration, and *idle* otherwise.
 
-At a stop (boarding/alighting) it counts as occupied by the larger of the occupancies
-before and after. Before its first stop a vehicle is idle; after its last, idle.
+At a stop, service (boarding/alighting, the last ``boarding_time`` seconds before the
+departure) counts as occupied by the larger of the occupancies before and after; a
+vehicle there early (a pre-booked customer's earliest pick-up is later) is, until
+service starts, occupied by those already on board or, if empty, still *to pick-up*.
+Before its first stop a vehicle is idle; after its last, idle.
 Occupancies of 4 and more are one class (``occupied 4+``). The reconstruction is exact
 for occupied time; the split of empty time into idle / to pick-up uses ``plan_time``,
 which is the latest re-plan, so a vehicle re-routed while already driving to a pick-up
@@ -82,6 +85,7 @@ def vehicle_intervals(
     vehicles: list[str],
     start: float,
     end: float,
+    boarding_time: float,
 ) -> list[Interval]:
     """Non-idle intervals of every vehicle in [start, end] (idle is the rest)."""
     out: list[Interval] = []
@@ -109,9 +113,12 @@ def vehicle_intervals(
                 drive_from = min(max(free_from, plan), arr)
                 out += _repositioning(vid, moves.get(vid), free_from, drive_from)
                 out.append(Interval(vid, drive_from, arr, FleetState.TO_PICKUP))
+            service = max(arr, dep - boarding_time)
+            early = FleetState.occupied(before) if before > 0 else FleetState.TO_PICKUP
+            out.append(Interval(vid, arr, service, early))
             dwell = max(before, after)
             if dwell > 0:
-                out.append(Interval(vid, arr, dep, FleetState.occupied(dwell)))
+                out.append(Interval(vid, service, dep, FleetState.occupied(dwell)))
             occ, free_from = after, dep
         if occ > 0:
             out.append(Interval(vid, free_from, end, FleetState.occupied(occ)))

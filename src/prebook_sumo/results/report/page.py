@@ -118,7 +118,7 @@ def write_run_report(run_dir: Path, *, geo_outputs: bool = True) -> RunReport:
     fleet = _fleet_ids(run_dir, stops, int(cfg.get("fleet", {}).get("size", 0)))
     report = audit_run(run_dir)
 
-    intervals = vehicle_intervals(stops, moves, fleet, start, end)
+    intervals = vehicle_intervals(stops, moves, fleet, start, end, float(svc.get("boarding_time", 30.0)))
     step = 60.0 if end - start <= 6 * 3600 else 300.0
     counts = state_counts(intervals, len(fleet), start, end, step)
 
