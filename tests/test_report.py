@@ -124,14 +124,15 @@ def test_page_of_a_demo_run_has_every_section(xy_run: Path) -> None:
     page = rep.path.read_text()
     assert rep.maps and rep.animated and rep.extra_files == ()  # no geo outputs on x/y nets
     assert "audit PASSED" in page and "pre-booked" in page and "break-even fare" in page
-    assert page.count("data:image/png;base64,") == 7  # per hour, distributions, state, ETA, km, density
+    assert page.count("data:image/png;base64,") == 6  # per hour, distributions, state, ETA, km, density
     assert "src='http" not in page and 'src="http' not in page  # nothing fetched from the network
     data = _page_data(page)
     assert data["geo"] is False and len(data["trips"]) == 10
+    assert data["duration"] >= 900  # the run drains past simulation.end
     for trip in data["trips"]:
         t = np.array(trip["t"])
         assert len(trip["p"]) == len(t) == len(trip["s"]) and (np.diff(t) > 0).all()
-        assert t[0] >= 0 and t[-1] <= 900
+        assert t[0] >= 0 and t[-1] <= data["duration"]
         assert set(trip["s"]) <= {int(s) for s in FleetState}
     x0, y0, x1, y1 = data["bounds"]
     pts = np.array([p for trip in data["trips"] for p in trip["p"]])

@@ -47,7 +47,9 @@ def _chromium() -> str:
 
 def test_report_page_renders_in_headless_chromium(tmp_path: Path) -> None:
     """No console errors, the fleet map's canvas shows the net and the fleet, screenshot taken."""
-    sync_api = pytest.importorskip("playwright.sync_api", reason="playwright not installed (pip install playwright)")
+    sync_api = pytest.importorskip(
+        "playwright.sync_api", reason="playwright not installed (pip install playwright)"
+    )
     exe = _chromium()
     out = tmp_path / "run"
     settings = ["simulation.end=600", "output.progress=false", "output.fcd_period=5", "fleet.size=8"]
@@ -68,7 +70,10 @@ def test_report_page_renders_in_headless_chromium(tmp_path: Path) -> None:
         )
         try:
             page = ctx.new_page()
-            page.on("console", lambda m: problems.append(f"console {m.type}: {m.text}") if m.type == "error" else None)
+            page.on(
+                "console",
+                lambda m: problems.append(f"console {m.type}: {m.text}") if m.type == "error" else None,
+            )
             page.on("pageerror", lambda e: problems.append(f"page error: {e}"))
             page.on("request", lambda r: requests.append(r.url))
             page.goto(page_path.as_uri())

@@ -88,10 +88,17 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
 
 
 def _cmd_report(args: argparse.Namespace) -> int:
+    from prebook_sumo.errors import ConfigError
     from prebook_sumo.results.report import is_run_dir, write_run_report
     from prebook_sumo.studies.report import make_report
 
-    if is_run_dir(args.study_dir) and not (args.study_dir / "runs").is_dir():
+    if not (args.study_dir / "runs").is_dir():
+        if not is_run_dir(args.study_dir):
+            raise ConfigError(
+                f"{args.study_dir} is neither a finished run folder (kpis.json, requests.csv, "
+                "vehicle_stops.csv, config.resolved.yaml) nor a study folder (runs/); give the output "
+                "folder of `prebook-sumo run` or of `prebook-sumo sweep`"
+            )
         page = write_run_report(args.study_dir)
         extra = f"; geo outputs {', '.join(p.name for p in page.extra_files)}" if page.extra_files else ""
         print(f"report {page.path}{extra}")

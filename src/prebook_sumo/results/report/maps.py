@@ -121,6 +121,7 @@ class FleetTraces:
     vehicles_total: int
     period: float  # seconds between kept samples
     points: int
+    last: float  # seconds since t0 of the last sample (runs drain past simulation.end)
 
 
 def read_fleet_fcd(
@@ -186,7 +187,8 @@ def read_fleet_fcd(
             }
         )
         points += len(t)
-    return FleetTraces(trips, len(fleet), period, points)
+    last = max((trip["t"][-1] for trip in trips), default=0.0)
+    return FleetTraces(trips, len(fleet), period, points, last)
 
 
 def net_paths(g: NetGeometry, fleet_km: EdgeKm | None) -> list[dict[str, Any]]:

@@ -277,7 +277,7 @@ def _animated_section(
         "geo": g.geo,
         "bounds": list(g.bounds()),
         "start": start,
-        "duration": end - start,
+        "duration": max(end - start, traces.last),
         "trail": max(60.0, 4 * traces.period),
         "net": maps.net_paths(g, fleet_km),
         "trips": traces.trips,

@@ -60,7 +60,26 @@
       widthUnits: "pixels",
     });
     const colors = D.states.map((s) => s.rgb);
-    const trailLength = D.trail;
+    const labels = D.states.map((s) => s.label);
+    // each drawn vehicle's position at time t, interpolated between its FCD samples
+    function heads(time) {
+      const out = [];
+      for (const d of D.trips) {
+        const ts = d.t;
+        const n = ts.length;
+        if (time < ts[0] || time > ts[n - 1]) continue;
+        let lo = 0, hi = n - 1;
+        while (hi - lo > 1) {
+          const mid = (lo + hi) >> 1;
+          if (ts[mid] <= time) lo = mid;
+          else hi = mid;
+        }
+        const f = ts[hi] > ts[lo] ? (time - ts[lo]) / (ts[hi] - ts[lo]) : 0;
+        const a = d.p[lo], b = d.p[hi];
+        out.push({ id: d.id, s: d.s[lo], p: [a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1])] });
+      }
+      return out;
+    }
     let t = 0, playing = true, last = performance.now();
     const slider = document.getElementById("fleetmap-time");
     const clock = document.getElementById("fleetmap-clock");
@@ -78,13 +97,27 @@
           getTimestamps: (d) => d.t,
           getColor: (d) => d.s.map((s) => colors[s]),
           currentTime: t,
-          trailLength: trailLength,
+          trailLength: Math.max(D.trail, 5 * Number(speedSel.value)),
           fadeTrail: true,
           capRounded: true,
           jointRounded: true,
           getWidth: 4,
           widthUnits: "pixels",
           widthMinPixels: 3,
+        }),
+        new deck.ScatterplotLayer({
+          id: "vehicles",
+          data: heads(t),
+          coordinateSystem: coord,
+          getPosition: (d) => d.p,
+          getFillColor: (d) => colors[d.s],
+          getLineColor: [40, 40, 40],
+          stroked: true,
+          radiusUnits: "pixels",
+          getRadius: 4,
+          lineWidthUnits: "pixels",
+          getLineWidth: 1,
+          pickable: true,
         }),
       ];
     }
@@ -94,6 +127,7 @@
       initialViewState: viewState,
       controller: true,
       layers: layers(),
+      getTooltip: ({ object }) => (object && object.id ? object.id + ": " + labels[object.s] : null),
     });
     function frame(now) {
       const dt = (now - last) / 1000;
