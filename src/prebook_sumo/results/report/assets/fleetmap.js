@@ -50,17 +50,44 @@
     }
     const coord = D.geo ? deck.COORDINATE_SYSTEM.LNGLAT : deck.COORDINATE_SYSTEM.CARTESIAN;
     const kmax = Math.max(1e-9, ...D.net.map((d) => d.k));
-    const netLayer = new deck.PathLayer({
+    // the net as straight segments: a LineLayer costs far less per frame than a PathLayer
+    // (which matters on software WebGL, e.g. a VM without GPU)
+    const segs = [];
+    for (const d of D.net) for (let i = 1; i < d.p.length; i++) segs.push({ a: d.p[i - 1], b: d.p[i], k: d.k });
+    const netLayer = new deck.LineLayer({
       id: "net",
-      data: D.net,
+      data: segs,
       coordinateSystem: coord,
-      getPath: (d) => d.p,
+      getSourcePosition: (d) => d.a,
+      getTargetPosition: (d) => d.b,
       getColor: (d) => (d.k > 0 ? [120, 120, 120, 80 + Math.round(140 * Math.sqrt(d.k / kmax))] : [200, 200, 200, 255]),
       getWidth: (d) => 1 + 2 * Math.sqrt(d.k / kmax),
       widthUnits: "pixels",
     });
     const colors = D.states.map((s) => s.rgb);
     const labels = D.states.map((s) => s.label);
+    function firstAtLeast(ts, x) {
+      let lo = 0, hi = ts.length;
+      while (lo < hi) {
+        const mid = (lo + hi) >> 1;
+        if (ts[mid] < x) lo = mid + 1;
+        else hi = mid;
+      }
+      return lo;
+    }
+    // the part of each trace inside the trail window: the trips layer then handles a few
+    // points per vehicle per frame instead of the whole day
+    function windowed(time, trail) {
+      const out = [];
+      for (const d of D.trips) {
+        const ts = d.t;
+        if (time < ts[0] || time - trail > ts[ts.length - 1]) continue;
+        const lo = Math.max(0, firstAtLeast(ts, time - trail) - 1);
+        const hi = Math.min(ts.length, firstAtLeast(ts, time) + 1);
+        if (hi - lo >= 2) out.push({ p: d.p.slice(lo, hi), t: ts.slice(lo, hi), s: d.s.slice(lo, hi) });
+      }
+      return out;
+    }
     // each drawn vehicle's position at time t, interpolated between its FCD samples
     function heads(time) {
       const out = [];
@@ -86,18 +113,25 @@
     const button = document.getElementById("fleetmap-play");
     const speedSel = document.getElementById("fleetmap-speed");
     slider.max = String(D.duration);
+    // accessors defined once: a new function each frame would make deck.gl rebuild buffers
+    const tripPath = (d) => d.p;
+    const tripTimes = (d) => d.t;
+    const tripColors = (d) => d.s.map((s) => colors[s]);
+    const headPos = (d) => d.p;
+    const headColor = (d) => colors[d.s];
     function layers() {
+      const trail = Math.max(D.trail, 5 * Number(speedSel.value));
       return [
         netLayer,
         new deck.TripsLayer({
           id: "fleet",
-          data: D.trips,
+          data: windowed(t, trail),
           coordinateSystem: coord,
-          getPath: (d) => d.p,
-          getTimestamps: (d) => d.t,
-          getColor: (d) => d.s.map((s) => colors[s]),
+          getPath: tripPath,
+          getTimestamps: tripTimes,
+          getColor: tripColors,
           currentTime: t,
-          trailLength: Math.max(D.trail, 5 * Number(speedSel.value)),
+          trailLength: trail,
           fadeTrail: true,
           capRounded: true,
           jointRounded: true,
@@ -109,8 +143,8 @@
           id: "vehicles",
           data: heads(t),
           coordinateSystem: coord,
-          getPosition: (d) => d.p,
-          getFillColor: (d) => colors[d.s],
+          getPosition: headPos,
+          getFillColor: headColor,
           getLineColor: [40, 40, 40],
           stroked: true,
           radiusUnits: "pixels",
@@ -129,8 +163,11 @@
       layers: layers(),
       getTooltip: ({ object }) => (object && object.id ? object.id + ": " + labels[object.s] : null),
     });
+    window.fleetmapDeck = map;
+    window.fleetmapFrames = 0;
     function frame(now) {
-      const dt = (now - last) / 1000;
+      window.fleetmapFrames++;
+      const dt = Math.min((now - last) / 1000, 0.25);
       last = now;
       if (playing) {
         t += dt * Number(speedSel.value);
