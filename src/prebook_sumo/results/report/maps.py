@@ -145,7 +145,7 @@ def read_fleet_fcd(
     samples = max(duration / max(fcd_period, 1e-9), 1.0)
     keep_every = max(1, math.ceil(len(drawn) * samples / MAX_POINTS))
     period = fcd_period * keep_every
-    raw: dict[str, list[tuple[float, float, float]]] = {v: [] for v in drawn}
+    raw: dict[str, list[tuple[float, float, float, float]]] = {v: [] for v in drawn}
     k = 0
     try:
         with gzip.open(path, "rb") as fh:
@@ -157,7 +157,8 @@ def read_fleet_fcd(
                     for v in el:
                         vid = v.get("id", "")
                         if vid in want:
-                            raw[vid].append((t, float(v.get("x", 0)), float(v.get("y", 0))))
+                            x, y, speed = (float(v.get(a, 0)) for a in ("x", "y", "speed"))
+                            raw[vid].append((t, x, y, speed))
                 k += 1
                 el.clear()
     except (EOFError, ET.ParseError, OSError):  # an interrupted run: keep what was written
@@ -169,14 +170,17 @@ def read_fleet_fcd(
         if len(rows) < 2:
             continue
         arr = np.array(rows)
-        t, x, y = arr[:, 0], arr[:, 1], arr[:, 2]
+        t, x, y, speed = arr[:, 0], arr[:, 1], arr[:, 2], arr[:, 3]
         if not g.geo:  # SUMO wrote x/y (on geo nets --fcd-output.geo wrote lon/lat)
             x, y = g.to_display(x, y)
         moved = np.ones(len(t), dtype=bool)
         same = (np.diff(x) == 0) & (np.diff(y) == 0)
         moved[1:-1] = ~(same[:-1] & same[1:])  # drop inner points of a standstill
-        t, x, y = t[moved], x[moved], y[moved]
+        t, x, y, speed = t[moved], x[moved], y[moved], speed[moved]
         st = states_at(intervals.get(vid, []), t)
+        # the stop log dates an empty drive from its latest re-plan; FCD sees it move
+        # earlier: an empty vehicle that moves is driving (to a pick-up or a re-planned one)
+        st[(st == FleetState.IDLE) & (speed > 0.5)] = int(FleetState.TO_PICKUP)
         nd = 6 if g.geo else 1
         trips.append(
             {

@@ -115,12 +115,13 @@ def write_run_report(run_dir: Path, *, geo_outputs: bool = True) -> RunReport:
     sim, svc, out_cfg = cfg.get("simulation", {}), cfg.get("service", {}), cfg.get("output", {})
     start, end = float(sim.get("start", 0.0)), float(sim.get("end", 3600.0))
     end = max(end, float(stops["departure"].max()) if len(stops) else end)
-    fleet = _fleet_ids(run_dir, stops, int(cfg.get("fleet", {}).get("size", 0)))
+    fleet = _fleet_ids(run_dir, stops)
+    n_fleet = max(len(fleet), int(cfg.get("fleet", {}).get("size", 0)))
     report = audit_run(run_dir)
 
     intervals = vehicle_intervals(stops, moves, fleet, start, end, float(svc.get("boarding_time", 30.0)))
     step = 60.0 if end - start <= 6 * 3600 else 300.0
-    counts = state_counts(intervals, len(fleet), start, end, step)
+    counts = state_counts(intervals, n_fleet, start, end, step)
 
     parts: list[str] = []
     parts.append(_head(run_dir, cfg, kpis, report))
@@ -215,13 +216,13 @@ def write_run_report(run_dir: Path, *, geo_outputs: bool = True) -> RunReport:
     return RunReport(path, g is not None, animated, tuple(extra))
 
 
-def _fleet_ids(run_dir: Path, stops: pd.DataFrame, size: int) -> list[str]:
+def _fleet_ids(run_dir: Path, stops: pd.DataFrame) -> list[str]:
+    """Fleet vehicles: those with an odometer reading or a stop."""
     odo = run_dir / "vehicle_odometers.csv"
     ids: set[str] = set(stops["vehicle"].astype(str))
     if odo.is_file():
         ids |= set(pd.read_csv(odo, dtype={"vehicle": str})["vehicle"])
-    out = sorted(ids)
-    return out if len(out) >= size else out + [f"(unseen {i})" for i in range(size - len(out))]
+    return sorted(ids)
 
 
 def _head(run_dir: Path, cfg: dict[str, Any], kpis: dict[str, Any], report: Any) -> str:
@@ -264,7 +265,7 @@ def _animated_section(
         t0=start,
         duration=end - start,
         fcd_period=fcd_period if fcd_period > 0 else 1.0,
-        fleet=[v for v in fleet if not v.startswith("(unseen")],
+        fleet=fleet,
         intervals=by_vehicle,
     )
     head = "<h3>Animated fleet map</h3>"
@@ -300,7 +301,8 @@ def _animated_section(
         f"{f' (capped at {maps.MAX_TRIPS}, the first by id)' if capped else ''}; positions every "
         f"{traces.period:g} s (FCD written every {fcd_period:g} s, "
         f"thinned to at most ~{maps.MAX_POINTS:,} points; "
-        f"{traces.points:,} kept), standstills reduced to their ends. Streets are shaded by the fleet's km. "
+        f"{traces.points:,} kept), standstills reduced to their ends. Colours: each vehicle's state from the stop log "
+        "(an empty vehicle seen moving counts as 'to pick-up'). Streets are shaded by the fleet's km. "
         "Drag to pan, scroll to zoom."
     )
     deck_b64 = base64.b64encode(_asset(DECK_ASSET)).decode("ascii")
