@@ -301,7 +301,8 @@ def _animated_section(
         f"{f' (capped at {maps.MAX_TRIPS}, the first by id)' if capped else ''}; positions every "
         f"{traces.period:g} s (FCD written every {fcd_period:g} s, "
         f"thinned to at most ~{maps.MAX_POINTS:,} points; "
-        f"{traces.points:,} kept), standstills reduced to their ends. Colours: each vehicle's state from the stop log "
+        f"{traces.points:,} kept), standstills reduced to their ends. "
+        "Colours: each vehicle's state from the stop log "
         "(an empty vehicle seen moving counts as 'to pick-up'). Streets are shaded by the fleet's km. "
         "Drag to pan, scroll to zoom."
     )
