@@ -115,6 +115,7 @@ def open_session(
         step_length=sim.step_length,
         seed=sim.seed,
         edgedata_period=cfg.output.edgedata_period,
+        fcd_period=cfg.output.fcd_period,
         route_files=(background.route_file,) if background else (),
         scale=background.scale if background else 1.0,
         gui=gui,

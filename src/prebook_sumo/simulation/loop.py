@@ -40,6 +40,7 @@ from prebook_sumo.model import (
 )
 from prebook_sumo.planning.operator import Operator
 from prebook_sumo.planning.schedule import Schedule, evaluate, make_trip
+from prebook_sumo.results.repositionings import REPOSITIONINGS_FILE, RepositionRow, write_repositionings
 from prebook_sumo.results.run_dir import config_inputs, run_folder
 from prebook_sumo.results.writers import RunFiles, StopReason, requests_frame, stops_frame
 from prebook_sumo.scenario import Scenario
@@ -110,6 +111,7 @@ class CoSimulation:
         self.t = cfg.simulation.start
         self.agenda = Agenda.of(self.trips.values(), cfg.operator)
         self._repositioned_for: set[RequestId] = set()
+        self.reposition_log: list[RepositionRow] = []  # repositionings.csv (for the report)
         self._bar: tqdm[Any] | None = None
         self._wall0 = time.perf_counter()
         self.count = Counters()
@@ -294,7 +296,13 @@ class CoSimulation:
             if veh.phase.at_stop:
                 self._svc().release(veh)
             start = states[veh.id].position
-            self.count.repositionings += send_to(veh, start, move, self._svc().session, self.network)
+            sent = send_to(veh, start, move, self._svc().session, self.network)
+            self.count.repositionings += sent
+            if sent:
+                duration = self.network.travel_time(start, move.target, t)
+                self.reposition_log.append(
+                    RepositionRow(veh.id, t, move.target.edge, move.target.offset, duration)
+                )
 
     # -- the end -----------------------------------------------------------------------
     def finish(self) -> RunResult:
@@ -324,6 +332,8 @@ class CoSimulation:
             fleet_ids=self.fleet_ids,
             stopped=self.stopped,
         )
+        if self.reposition_log:
+            write_repositionings(self.output_dir / REPOSITIONINGS_FILE, self.reposition_log)
         self.result = RunResult(self.output_dir, kpis, requests, stops, self.stopped)
         return self.result
 
