@@ -19,6 +19,7 @@ from typing import Any, Literal
 
 import yaml
 
+from prebook_sumo import scenarios
 from prebook_sumo.errors import ConfigError
 from prebook_sumo.model import ServiceParams
 
@@ -231,18 +232,12 @@ class Config:
 
 
 def default_config_path() -> Path:
-    """The embedded default scenario: ``configs/demo.yaml`` of the working directory, or of
-    the source checkout this package was installed from."""
+    """The default scenario: ``configs/demo.yaml`` of the working directory, else the demo
+    shipped in the package (:mod:`prebook_sumo.scenarios`)."""
     here = Path.cwd() / "configs" / "demo.yaml"
     if here.is_file():
         return here
-    checkout = Path(__file__).resolve().parents[2] / "configs" / "demo.yaml"
-    if checkout.is_file():
-        return checkout
-    raise ConfigError(
-        "no CONFIG given and no configs/demo.yaml found in the current directory; run from the "
-        "prebook-sumo checkout or pass a config file"
-    )
+    return scenarios.demo_config()
 
 
 def load_config(path: Path | None = None, overrides: list[str] | tuple[str, ...] = ()) -> Config:
@@ -256,6 +251,10 @@ def load_config(path: Path | None = None, overrides: list[str] | tuple[str, ...]
         raise ConfigError(f"config file {path} is not valid YAML: {exc}") from None
     if not isinstance(data, dict):
         raise ConfigError(f"config file {path}: the top level must be a mapping of sections")
+    if scenarios.is_shipped(path):  # never write into the installed package: into ./output/
+        output = data.setdefault("output", {})
+        if isinstance(output, dict):
+            output["dir"] = str(Path.cwd() / "output" / path.stem)
     keys = frozenset(_apply_override(data, item) for item in overrides)
     return config_from_dict(data, source=str(path), base_dir=path.parent, overridden=keys)
 

@@ -17,7 +17,7 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from prebook_sumo import __version__
-from prebook_sumo.cli import baseline, data, studies
+from prebook_sumo.cli import baseline, data, scenario, studies
 from prebook_sumo.cli.common import report_run
 from prebook_sumo.errors import PrebookSumoError
 
@@ -63,7 +63,7 @@ def build_parser() -> argparse.ArgumentParser:
     keys = sub.add_parser("config-keys", help="list every config key with its default and meaning")
     keys.set_defaults(func=_cmd_keys)
 
-    for group in (data, baseline, studies):
+    for group in (data, baseline, studies, scenario):
         group.register(sub)
     return p
 

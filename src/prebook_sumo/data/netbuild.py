@@ -2,7 +2,8 @@
 
 Three sources, one post-processing:
 
-* an OSM XML file (``--osm``), e.g. an Overpass export;
+* an OSM file (``--osm``): XML, e.g. an Overpass export, or a PBF extract, e.g. from
+  Geofabrik (its roads are first written as XML by :mod:`.osm_pbf`);
 * a MATSim network XML (``--matsim``); its coordinates are in a projected CRS (for the
   Manhattan file EPSG:2263, US survey feet), so the nodes are re-projected to lon/lat
   with pyproj and written as SUMO plain XML (``.nod.xml``/``.edg.xml``) that netconvert
@@ -43,6 +44,7 @@ from typing import Literal
 
 import numpy as np
 
+from prebook_sumo.data.osm_pbf import is_pbf, pbf_to_osm_xml
 from prebook_sumo.errors import NetworkError
 
 SourceKind = Literal["osm", "matsim", "place"]
@@ -212,8 +214,13 @@ def build_net(
         options = OSM_OPTIONS
     elif kind == "osm":
         src_path = _existing(source)
-        _check_osm(src_path)
-        inputs = ["--osm-files", str(src_path)]
+        osm_xml = src_path
+        if is_pbf(src_path):  # netconvert reads XML only; kept in build/ for the manifest's commands
+            roads = pbf_to_osm_xml(src_path, work / f"{name}.roads.osm")
+            osm_xml = roads.xml
+            filtered["OSM PBF: nodes on no highway=* way (not converted to XML)"] = roads.nodes_left_out
+        _check_osm(osm_xml)
+        inputs = ["--osm-files", str(osm_xml)]
         options = OSM_OPTIONS
     elif kind == "matsim":
         src_path = _existing(source)
@@ -284,7 +291,8 @@ def _existing(source: str | Path) -> Path:
     path = Path(source)
     if not path.is_file():
         raise NetworkError(
-            f"network source {path} does not exist; give the path of an OSM or MATSim XML file"
+            f"network source {path} does not exist; give the path of an OSM (XML or .osm.pbf) or "
+            "MATSim XML file"
         )
     if path.stat().st_size == 0:
         raise NetworkError(f"network source {path} is empty; download or export the map again")
@@ -304,10 +312,12 @@ def _guess_kind(source: str | Path) -> SourceKind:
     path = Path(source)
     if not path.is_file():
         raise NetworkError(
-            f"network source {source} is not a file; pass an OSM or MATSim XML file, or a place "
-            "name with --place"
+            f"network source {source} is not a file; pass an OSM (XML or .osm.pbf) or MATSim XML "
+            "file, or a place name with --place"
         )
-    tag = _root_tag(_existing(path))
+    if is_pbf(_existing(path)):
+        return "osm"
+    tag = _root_tag(path)
     if tag == "osm":
         return "osm"
     if tag == "network":

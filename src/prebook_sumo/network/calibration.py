@@ -6,11 +6,15 @@ traffic lights, turns and accelerations SUMO's times are not simply ``free-flow 
 speed factor``, so the speed factor for a travel-time factor ``f`` is *measured*: probe
 drives of random trips at a grid of speed factors (one SUMO run), and for each ``f`` the
 speed factor at which the median of (SUMO time / expected time) is 1, interpolated on
-the grid. The result is cached next to the net, keyed by what it depends on.
+the grid. The result is cached next to the net (or, where the net's folder is read-only,
+as for the demo net inside an installed package, in the user's cache folder), keyed by
+what it depends on. The measurement takes one SUMO run per grid point (~54 s on
+Manhattan), so it shows a progress bar.
 """
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import json
 import logging
@@ -19,7 +23,7 @@ import os
 import random
 import statistics
 import tempfile
-from collections.abc import Sequence
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
@@ -87,22 +91,18 @@ def fit_speed_factors(
     return SpeedCalibration(tuple(fs), tuple(out_s), tuple(out_q))
 
 
-def calibrate(network: SumoNetwork, *, seed: int = 7, cache: bool = True) -> SpeedCalibration:
-    """Measure (or read from the cache next to the net) the speed factor of every hourly
-    travel-time factor of ``network.factors``."""
+def calibrate(
+    network: SumoNetwork, *, seed: int = 7, cache: bool = True, progress: bool = False
+) -> SpeedCalibration:
+    """Measure (or read from the cache) the speed factor of every hourly travel-time factor
+    of ``network.factors``; ``progress`` shows a bar over the SUMO probe runs."""
     factors = sorted(set(round(f, 3) for f in network.factors.hourly))
     key = _cache_key(network, factors, seed)
-    cache_file = network.net_file.with_suffix(".calibration.json")
-    if cache and cache_file.is_file():
-        try:
-            data = json.loads(cache_file.read_text())
-            if data.get("key") == key:
-                c = data["calibration"]
-                return SpeedCalibration(
-                    tuple(c["factors"]), tuple(c["speed_factors"]), tuple(c["median_ratio_after"])
-                )
-        except (ValueError, KeyError):
-            pass
+    cache_files = _cache_files(network.net_file, key)
+    for cache_file in cache_files if cache else ():
+        cached = _read_cache(cache_file, key)
+        if cached is not None:
+            return cached
     from prebook_sumo.sumo.probe import ProbeTrip, probe_travel_times
 
     rng = random.Random(seed)
@@ -118,18 +118,67 @@ def calibrate(network: SumoNetwork, *, seed: int = 7, cache: bool = True) -> Spe
             continue
         trips.append(ProbeTrip(tuple(network.route(a, b)), a.offset, b.offset))
         free.append(network.free_flow_time(a, b))
-    with tempfile.TemporaryDirectory() as tmp:
-        realized = probe_travel_times(network.net_file, Path(tmp), trips, SPEED_GRID, seed=seed)
+    log.info(
+        "calibrating SUMO's speed factor on %s: %d probe runs of %d trips (once per net and factors, "
+        "then cached)",
+        network.net_file.name,
+        len(SPEED_GRID),
+        N_TRIPS,
+    )
+    with tempfile.TemporaryDirectory() as tmp, _progress_bar(progress) as bar:
+        realized = probe_travel_times(network.net_file, Path(tmp), trips, SPEED_GRID, seed=seed, on_done=bar)
     cal = fit_speed_factors(factors, SPEED_GRID, realized, free, network.leg_overhead)
     log.info("SUMO speed calibration: %s", dict(zip(cal.factors, cal.speed_factors, strict=True)))
     if cache:
-        try:  # atomic: parallel runs may calibrate the same net
-            tmp_file = cache_file.with_suffix(f".{os.getpid()}.tmp")
-            tmp_file.write_text(json.dumps({"key": key, "calibration": asdict(cal)}, indent=1, default=float))
-            os.replace(tmp_file, cache_file)
-        except OSError:
-            log.warning("could not write the calibration cache %s", cache_file)
+        _write_cache(cache_files, key, cal)
     return cal
+
+
+@contextlib.contextmanager
+def _progress_bar(show: bool) -> Iterator[Callable[[float], None]]:
+    """A callback per finished probe run: a tqdm bar, or a log line at INFO."""
+    if not show:
+        yield lambda s: log.info("calibration probe run at speed factor %.2f done", s)
+        return
+    from tqdm import tqdm
+
+    with tqdm(total=len(SPEED_GRID), unit="probe run", desc="SUMO speed calibration (once per net)") as bar:
+        yield lambda s: bar.update(1)
+
+
+def _cache_files(net_file: Path, key: str) -> tuple[Path, ...]:
+    """Where the calibration of ``net_file`` is cached: next to the net, else the user's cache."""
+    base = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "prebook-sumo"
+    return (net_file.with_suffix(".calibration.json"), base / f"{net_file.stem}.{key[:16]}.calibration.json")
+
+
+def _read_cache(cache_file: Path, key: str) -> SpeedCalibration | None:
+    if not cache_file.is_file():
+        return None
+    try:
+        data = json.loads(cache_file.read_text())
+        if data.get("key") == key:
+            c = data["calibration"]
+            return SpeedCalibration(
+                tuple(c["factors"]), tuple(c["speed_factors"]), tuple(c["median_ratio_after"])
+            )
+    except (OSError, ValueError, KeyError):
+        pass
+    return None
+
+
+def _write_cache(cache_files: Sequence[Path], key: str, cal: SpeedCalibration) -> None:
+    text = json.dumps({"key": key, "calibration": asdict(cal)}, indent=1, default=float)
+    for cache_file in cache_files:
+        try:  # atomic: parallel runs may calibrate the same net
+            cache_file.parent.mkdir(parents=True, exist_ok=True)
+            tmp_file = cache_file.with_suffix(f".{os.getpid()}.tmp")
+            tmp_file.write_text(text)
+            os.replace(tmp_file, cache_file)
+            return
+        except OSError:
+            continue
+    log.warning("could not write the calibration cache to any of %s", ", ".join(map(str, cache_files)))
 
 
 def _cache_key(network: SumoNetwork, factors: Sequence[float], seed: int) -> str:

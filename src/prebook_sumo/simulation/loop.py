@@ -186,7 +186,11 @@ class CoSimulation:
         self.network = build_network(cfg)
         self.live = cfg.network.travel_times == "live"
         # live times come from SUMO itself: nothing to calibrate SUMO against
-        self.calibration = calibrate(self.network) if cfg.network.calibrate_sumo and not self.live else None
+        self.calibration = (
+            calibrate(self.network, progress=self.progress)
+            if cfg.network.calibrate_sumo and not self.live
+            else None
+        )
         self.smoother = (
             EdgeTimeSmoother(self.network.free_time, cfg.network.live_smoothing) if self.live else None
         )

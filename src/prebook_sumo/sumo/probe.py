@@ -8,7 +8,7 @@ SUMO run measures every (trip, speed factor) pair at once.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -30,16 +30,20 @@ def probe_travel_times(
     *,
     seed: int = 1,
     max_seconds: float = 7200.0,
+    on_done: Callable[[float], None] | None = None,
 ) -> dict[float, list[float | None]]:
     """SUMO's realized time of every trip at every speed factor (None: not arrived).
 
     One SUMO run per speed factor: in a shared run the slow probes would hold up the
-    fast ones on single-lane streets.
+    fast ones on single-lane streets. ``on_done(speed_factor)`` is called after each run
+    (progress display).
     """
-    return {
-        s: _probe_once(net_file, work_dir, trips, s, seed=seed, max_seconds=max_seconds)
-        for s in speed_factors
-    }
+    out = {}
+    for s in speed_factors:
+        out[s] = _probe_once(net_file, work_dir, trips, s, seed=seed, max_seconds=max_seconds)
+        if on_done is not None:
+            on_done(s)
+    return out
 
 
 def _probe_once(
