@@ -9,6 +9,7 @@ Examples::
     prebook-sumo build-net --matsim ../shared/data/manhattan/manhattan_matsim_network.xml \\
         --output sumo_net/manhattan
     prebook-sumo build-net --osm ../shared/data/manhattan/midtown_2025-09-02.osm
+    prebook-sumo build-net --osm new-york-latest.osm.pbf --output sumo_net/nyc  # a Geofabrik extract
     prebook-sumo build-net --place "Manhattan, New York, USA"      # needs osmnx + internet
     prebook-sumo demand --net sumo_net/manhattan/manhattan.net.xml \\
         --trips yellow_tripdata_2019-03.parquet --date 2019-03-05 --fraction 0.1 \\
@@ -63,13 +64,14 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "build-net",
         help="build a SUMO net from OSM, MATSim or a place name",
         description="Build sumo_net/<name>/<name>.net.xml (passenger roads, largest strongly connected "
-        "component) plus manifest.json from an OSM XML file, a MATSim network or a place name (osmnx).",
+        "component) plus manifest.json from an OSM file (XML or .osm.pbf), a MATSim network or a place "
+        "name (osmnx).",
     )
     src = p.add_mutually_exclusive_group(required=True)
     src.add_argument(
         "--place", metavar="NAME", help="place name for osmnx (needs `pip install prebook-sumo[osm]`)"
     )
-    src.add_argument("--osm", metavar="FILE", type=Path, help="OSM XML file")
+    src.add_argument("--osm", metavar="FILE", type=Path, help="OSM file: XML or a .osm.pbf extract")
     src.add_argument("--matsim", metavar="FILE", type=Path, help="MATSim network XML")
     p.add_argument("--output", metavar="DIR", type=Path, help="output folder (default sumo_net/<name>/)")
     p.add_argument("--name", help="net name (default: the output folder's name, else the source's)")
@@ -130,7 +132,7 @@ def run_build_net(args: argparse.Namespace) -> int:
     else:
         source = args.osm or args.matsim
         kind = "osm" if args.osm else "matsim"
-        default = _slug(Path(source).stem)
+        default = _slug(Path(source).stem.removesuffix(".osm"))  # x.osm, x.osm.pbf -> x
     name = args.name or (args.output.name if args.output else default)
     output = args.output or Path("sumo_net") / name
     manifest = build_net(
