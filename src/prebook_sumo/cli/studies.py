@@ -16,8 +16,9 @@ def register(sub: Any) -> None:
         "sweep",
         help="run a study: a base scenario x a grid of config values x seeds (resumable)",
         description="Run every grid point x seed of a study YAML (configs/studies/*.yaml), each in its "
-        "own process; completed runs are skipped, failed runs are reported and do not stop the "
-        "others. Then writes the study table, the figures and report.html.",
+        "own process (local workers, a Ray cluster or Slurm jobs); completed runs are skipped, failed "
+        "runs are reported and do not stop the others. Then writes the study table, the figures "
+        "and report.html.",
     )
     sw.add_argument("study", type=Path, help="study YAML, e.g. configs/studies/demo_share.yaml")
     sw.add_argument("--output", type=Path, help="study folder (default: output: of the study file)")
@@ -26,6 +27,31 @@ def register(sub: Any) -> None:
         "--ray",
         metavar="ADDRESS",
         help="run on a Ray cluster instead: auto, ray://host:port, or local (start a local Ray instance)",
+    )
+    sl = sw.add_argument_group("Slurm (needs `pip install 'prebook-sumo[slurm]'`)")
+    sl.add_argument(
+        "--slurm",
+        action="store_true",
+        help="submit the runs as a Slurm job array (submitit); the study folder must be on a file "
+        "system the compute nodes share",
+    )
+    sl.add_argument("--slurm-partition", metavar="NAME", help="partition (default: the cluster's)")
+    sl.add_argument("--slurm-time", type=int, default=120, metavar="MIN", help="time limit per run (120)")
+    sl.add_argument("--slurm-mem", type=float, default=8.0, metavar="GB", help="memory per run (8)")
+    sl.add_argument("--slurm-max-parallel", type=int, metavar="N", help="at most N runs at a time")
+    sl.add_argument(
+        "--slurm-setup",
+        action="append",
+        default=[],
+        metavar="LINE",
+        help="shell line run in each job before Python, e.g. 'module load python' (repeatable)",
+    )
+    sl.add_argument(
+        "--slurm-option",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="extra #SBATCH option, e.g. account=myproject or qos=short (repeatable)",
     )
     sw.add_argument("--quiet", action="store_true", help="no progress bar")
     sw.add_argument("--dry-run", action="store_true", help="validate every run's config and list the runs")
@@ -49,14 +75,20 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
         spec = dataclasses.replace(spec, output=args.output.resolve())
     if args.ray is not None and args.workers is not None:
         raise ConfigError("--workers is for local runs; with --ray the cluster decides (one CPU per run)")
+    if args.slurm and (args.ray is not None or args.workers is not None):
+        raise ConfigError(
+            "--slurm runs on Slurm: leave out --ray and --workers (Slurm decides; one CPU per run)"
+        )
     if args.dry_run:
         tasks = plan_runs(spec)
         for t in tasks:
             print(f"{'done ' if is_complete(t.run_dir) else 'todo '} {t.run_dir}")
         print(f"{len(tasks)} runs, every config valid")
         return 0
-    if args.ray is not None:
-        engine: Any = RayEngine(None if args.ray == "local" else args.ray)
+    if args.slurm:
+        engine: Any = _slurm_engine(args, spec.output)
+    elif args.ray is not None:
+        engine = RayEngine(None if args.ray == "local" else args.ray)
     else:
         engine = LocalEngine(args.workers if args.workers is not None else default_workers())
     try:
@@ -88,3 +120,26 @@ def _cmd_report(args: argparse.Namespace) -> int:
         f"{report.done} of {report.runs} runs completed; {len(report.figures)} figures; report {report.path}"
     )
     return 0
+
+
+def _slurm_engine(args: argparse.Namespace, output: Path) -> Any:
+    from prebook_sumo.errors import ConfigError
+    from prebook_sumo.studies.engine import SlurmEngine
+
+    extra = {}
+    for item in args.slurm_option:
+        key, sep, value = item.partition("=")
+        if not sep or not key:
+            raise ConfigError(
+                f"--slurm-option {item!r}: expected KEY=VALUE, e.g. --slurm-option account=myproject"
+            )
+        extra[key.strip()] = value.strip()
+    return SlurmEngine(
+        folder=output / "slurm",
+        partition=args.slurm_partition,
+        timeout_min=args.slurm_time,
+        mem_gb=args.slurm_mem,
+        max_parallel=args.slurm_max_parallel,
+        setup=tuple(args.slurm_setup),
+        additional=extra,
+    )

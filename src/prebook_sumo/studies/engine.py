@@ -9,7 +9,11 @@ with it, so:
 * :class:`RayEngine` submits each run as a Ray task (``max_calls=1``: a fresh worker
   process per run, ``max_retries=0``) to the cluster at ``address`` (``"auto"``,
   ``"ray://host:port"``; ``None`` starts a local Ray instance, or uses the one already
-  initialised by the caller). The run folders must be on a file system all nodes share.
+  initialised by the caller). The run folders must be on a file system all nodes share;
+* :class:`SlurmEngine` submits the runs as one Slurm job array through submitit (one job,
+  one process, one CPU per run); its job scripts and logs go to ``folder``, which, like the
+  run folders, must be on a file system the compute nodes share. ``cluster="local"`` runs
+  the same jobs as local processes (submitit's local executor; used by the tests).
 """
 
 from __future__ import annotations
@@ -18,8 +22,10 @@ import multiprocessing
 import os
 import sys
 from collections.abc import Callable, Iterator, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from multiprocessing.connection import wait
+from pathlib import Path
+from typing import Any
 
 from prebook_sumo.errors import ConfigError
 from prebook_sumo.studies.sweep import RunOutcome, RunStatus, RunTask, execute_task, failure_of
@@ -130,3 +136,89 @@ class RayEngine:
                 ray.cancel(ref, force=True)
             if owned:
                 ray.shutdown()
+
+
+def _slurm_task(task: RunTask) -> RunOutcome:
+    return execute_task(task)
+
+
+@dataclass(frozen=True)
+class SlurmEngine:
+    """Runs as a Slurm job array (submitit): one job of ``cpus_per_task`` CPUs per run.
+
+    ``setup`` lines run in each job script before Python starts (``module load ...``,
+    ``source .venv/bin/activate``); ``additional`` are further ``#SBATCH`` options
+    (``{"account": "x", "qos": "y"}``). A job runs the Python of the submitting process
+    (``sys.executable``), so prebook-sumo must be installed where the nodes see it.
+    """
+
+    folder: Path
+    partition: str | None = None
+    timeout_min: int = 120
+    mem_gb: float = 8.0
+    cpus_per_task: int = 1
+    max_parallel: int | None = None  # at most this many runs at a time (array throttle)
+    setup: tuple[str, ...] = ()
+    additional: dict[str, str] = field(default_factory=dict)
+    cluster: str = "slurm"  # "local": submitit's local executor, the same jobs as processes
+    poll_seconds: float = 10.0
+
+    def __post_init__(self) -> None:
+        if self.timeout_min < 1:
+            raise ConfigError(f"--slurm-time {self.timeout_min}: must be at least 1 minute")
+        if self.max_parallel is not None and self.max_parallel < 1:
+            raise ConfigError(f"--slurm-max-parallel {self.max_parallel}: must be at least 1")
+
+    def executor(self) -> Any:
+        try:
+            import submitit
+        except ImportError:
+            raise ConfigError(
+                "--slurm needs submitit: pip install 'prebook-sumo[slurm]' (or pip install submitit)"
+            ) from None
+        try:
+            ex = submitit.AutoExecutor(folder=str(Path(self.folder) / "%j"), cluster=self.cluster)
+        except RuntimeError as exc:  # submitit checks for srun up front
+            raise ConfigError(
+                f"--slurm: could not submit the runs to Slurm ({exc}); run the sweep on the cluster's "
+                "login node, or use --workers N / --ray ADDRESS"
+            ) from None
+        params: dict[str, Any] = {
+            "timeout_min": self.timeout_min,
+            "mem_gb": self.mem_gb,
+            "cpus_per_task": self.cpus_per_task,
+            "name": "prebook-sumo",
+            "slurm_setup": list(self.setup),
+            "slurm_additional_parameters": dict(self.additional),
+        }
+        if self.partition is not None:
+            params["slurm_partition"] = self.partition
+        if self.max_parallel is not None:
+            params["slurm_array_parallelism"] = self.max_parallel
+        ex.update_parameters(**params)
+        return ex
+
+    def __call__(self, tasks: Sequence[RunTask]) -> Iterator[RunOutcome]:
+        from submitit.helpers import as_completed
+
+        ex = self.executor()
+        try:
+            with ex.batch():  # one job array: one sbatch call for the whole sweep
+                jobs = [ex.submit(_slurm_task, t) for t in tasks]
+        except (OSError, RuntimeError) as exc:  # no sbatch on PATH, Slurm refused the array
+            raise ConfigError(f"--slurm: could not submit the runs to Slurm: {exc}") from None
+        by_id = {id(j): t for j, t in zip(jobs, tasks, strict=True)}
+        finished: set[int] = set()
+        try:
+            for job in as_completed(jobs, poll_frequency=self.poll_seconds):
+                finished.add(id(job))
+                task = by_id[id(job)]
+                try:
+                    yield job.result()
+                except Exception as exc:  # the job died, timed out or was cancelled
+                    last = str(exc).strip().splitlines()
+                    yield failure_of(task, f"Slurm job {job.job_id} failed: {last[-1] if last else exc!r}")
+        finally:
+            for job in jobs:  # interrupted or the consumer stopped early
+                if id(job) not in finished and not job.done():
+                    job.cancel(check=False)
