@@ -103,8 +103,14 @@ def test_shipped_demo_writes_to_the_working_directory(tmp_path: Path, monkeypatc
 
 def test_checkout_demo_is_the_shipped_one() -> None:
     """configs/demo.yaml and sumo_net/demo/ of the checkout are the shipped files (one copy)."""
-    assert DEMO_CONFIG.resolve() == scenarios.demo_config().resolve()
-    assert DEMO_NET.resolve() == (scenarios.scenario_dir() / "sumo_net" / "demo" / "demo.net.xml").resolve()
+    source = ROOT / "src" / "prebook_sumo" / "scenarios" / "demo"
+    assert DEMO_CONFIG.resolve() == (source / "configs" / "demo.yaml").resolve()
+    assert DEMO_NET.resolve() == (source / "sumo_net" / "demo" / "demo.net.xml").resolve()
+    # the installed package (editable or not) ships exactly these files
+    assert scenarios.demo_config().read_bytes() == DEMO_CONFIG.read_bytes()
+    assert (
+        scenarios.scenario_dir() / "sumo_net" / "demo" / "demo.net.xml"
+    ).read_bytes() == DEMO_NET.read_bytes()
     assert not scenarios.is_shipped(DEMO_CONFIG)  # the checkout's config writes to the checkout
     assert load_config(DEMO_CONFIG).output.dir == ROOT / "output" / "demo"
 
