@@ -95,6 +95,8 @@ def test_slurm_flags_are_checked(tmp_path: Path, capsys: pytest.CaptureFixture[s
     assert "KEY=VALUE" in capsys.readouterr().err
     assert main(["sweep", str(study), "--slurm", "--slurm-time", "0"]) == 2
     assert "at least 1 minute" in capsys.readouterr().err
+    assert main(["sweep", str(study), "--slurm", "--slurm-cpus", "0"]) == 2
+    assert "--slurm-cpus 0" in capsys.readouterr().err
     with pytest.raises(ConfigError, match="max-parallel"):
         SlurmEngine(tmp_path, max_parallel=0)
 

@@ -38,6 +38,9 @@ def register(sub: Any) -> None:
     sl.add_argument("--slurm-partition", metavar="NAME", help="partition (default: the cluster's)")
     sl.add_argument("--slurm-time", type=int, default=120, metavar="MIN", help="time limit per run (120)")
     sl.add_argument("--slurm-mem", type=float, default=8.0, metavar="GB", help="memory per run (8)")
+    sl.add_argument(
+        "--slurm-cpus", type=int, default=1, metavar="N", help="CPUs per run (1; the solvers use 2 threads)"
+    )
     sl.add_argument("--slurm-max-parallel", type=int, metavar="N", help="at most N runs at a time")
     sl.add_argument(
         "--slurm-setup",
@@ -139,6 +142,7 @@ def _slurm_engine(args: argparse.Namespace, output: Path) -> Any:
         partition=args.slurm_partition,
         timeout_min=args.slurm_time,
         mem_gb=args.slurm_mem,
+        cpus_per_task=args.slurm_cpus,
         max_parallel=args.slurm_max_parallel,
         setup=tuple(args.slurm_setup),
         additional=extra,

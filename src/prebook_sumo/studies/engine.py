@@ -166,6 +166,8 @@ class SlurmEngine:
     def __post_init__(self) -> None:
         if self.timeout_min < 1:
             raise ConfigError(f"--slurm-time {self.timeout_min}: must be at least 1 minute")
+        if self.cpus_per_task < 1:
+            raise ConfigError(f"--slurm-cpus {self.cpus_per_task}: must be at least 1")
         if self.max_parallel is not None and self.max_parallel < 1:
             raise ConfigError(f"--slurm-max-parallel {self.max_parallel}: must be at least 1")
 
