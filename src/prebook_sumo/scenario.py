@@ -74,14 +74,14 @@ class Scenario:
     def requests(self) -> tuple[Request, ...]:
         return tuple(t.request for t in self.trips.values())
 
-    def speed_calibration(self) -> SpeedCalibration | None:
+    def speed_calibration(self, *, progress: bool = False) -> SpeedCalibration | None:
         """SUMO's speed factors for the oracle's travel-time factors (``network.calibrate_sumo``),
         measured by probe drives in SUMO on first use and cached next to the net; None when
         not wanted. Live travel times come from SUMO itself: nothing to calibrate against."""
         net_cfg = self.cfg.network
         if not net_cfg.calibrate_sumo or net_cfg.travel_times == "live":
             return None
-        return calibrate(self.network)
+        return calibrate(self.network, progress=progress)
 
 
 def fleet_vehicle_ids(size: int) -> tuple[VehicleId, ...]:

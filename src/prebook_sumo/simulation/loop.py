@@ -161,7 +161,7 @@ class CoSimulation:
         if self.session is not None:
             return self.t
         cfg, sim = self.cfg, self.cfg.simulation
-        calibration = self.scenario.speed_calibration()
+        calibration = self.scenario.speed_calibration(progress=self.progress)
         self.files = RunFiles(self.output_dir, cfg, self.params)
         self.ledger = Ledger(self.trips.values(), sink=self.files.add_request_event)
         if self.scenario.background is not None:
