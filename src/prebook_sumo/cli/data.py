@@ -78,9 +78,17 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     )
     p.add_argument(
         "--traffic-lights",
-        choices=("default", "guess", "none"),
+        choices=("default", "guess", "coordinated", "none"),
         default="default",
-        help="default: OSM's mapped signals / guessed for MATSim; guess; none (priority junctions)",
+        help="default: OSM's mapped signals / guessed for MATSim; guess; coordinated (guessed static "
+        "plans on one cycle with green-wave offsets along the main flows); none (priority junctions)",
+    )
+    p.add_argument(
+        "--signal-cycle",
+        type=int,
+        default=90,
+        metavar="S",
+        help="with --traffic-lights coordinated: the common cycle time in s (default 90, as Manhattan)",
     )
     p.add_argument("--show-commands", action="store_true", help="print the netconvert commands")
     p.set_defaults(func=run_build_net)
@@ -140,6 +148,7 @@ def run_build_net(args: argparse.Namespace) -> int:
         name=name,
         crs=args.crs,
         traffic_lights=args.traffic_lights,
+        signal_cycle=args.signal_cycle,
         verbose=args.show_commands,
     )
     print(manifest.summary())

@@ -43,6 +43,7 @@ from typing import Literal
 
 import numpy as np
 
+from prebook_sumo.data import signals as tls
 from prebook_sumo.errors import NetworkError
 
 SourceKind = Literal["osm", "matsim", "place"]
@@ -94,11 +95,12 @@ MATSIM_OPTIONS: tuple[str, ...] = (
     "--keep-edges.components",
     "1",
 )
-TRAFFIC_LIGHTS = ("default", "guess", "none")
+COORDINATION_SEED = 42  # seed of the random trips whose routes the green waves follow
+TRAFFIC_LIGHTS = ("default", "guess", "coordinated", "none")
 _TLS_FLAGS = ("--tls.guess", "--tls.guess-signals", "--tls.discard-simple", "--tls.join")
 
 
-def _with_traffic_lights(options: tuple[str, ...], mode: str) -> tuple[str, ...]:
+def _with_traffic_lights(options: tuple[str, ...], mode: str, cycle: int) -> tuple[str, ...]:
     """The netconvert options of a source with its traffic-light flags replaced."""
     if mode == "default":
         return options
@@ -111,6 +113,8 @@ def _with_traffic_lights(options: tuple[str, ...], mode: str) -> tuple[str, ...]
         out.append(opt)
     if mode == "guess":
         out += ["--tls.guess", "true", "--tls.join", "true"]
+    elif mode == "coordinated":
+        out += tls.guess_options(cycle)
     else:
         out += ["--tls.discard-loaded", "true", "--tls.guess", "false"]
     return tuple(out)
@@ -151,6 +155,7 @@ class Manifest:
     filtered: dict[str, int] = field(default_factory=dict)
     seconds: float = 0.0
     net_size_bytes: int = 0
+    signals: dict[str, object] = field(default_factory=dict)
 
     def write(self, path: Path) -> None:
         path.write_text(json.dumps(asdict(self), indent=2) + "\n")
@@ -167,6 +172,11 @@ class Manifest:
             f"({self.lane_km:.1f} lane-km), {self.traffic_lights} traffic lights",
             f"  {self.net_size_bytes / 1e6:.1f} MB, built in {self.seconds:.1f} s",
         ]
+        if self.signals.get("mode") == "coordinated":
+            lines.append(
+                f"  signals: {self.signals['programs']} fixed-time plans on a {self.signals['cycle_s']} s "
+                f"cycle, {self.signals['programs_with_offset']} with a green-wave offset"
+            )
         for why, n in self.filtered.items():
             lines.append(f"  filtered: {n} {why}")
         return "\n".join(lines)
@@ -181,6 +191,7 @@ def build_net(
     crs: str | None = None,
     extra_options: Sequence[str] = (),
     traffic_lights: str = "default",
+    signal_cycle: int = tls.DEFAULT_CYCLE,
     verbose: bool = False,
 ) -> Manifest:
     """Build ``output_dir/<name>.net.xml`` from an OSM file, a MATSim file or a place name.
@@ -190,11 +201,15 @@ def build_net(
     ``crs`` overrides the MATSim file's CRS (default: its ``coordinateReferenceSystem``
     attribute, else EPSG:2263). ``extra_options`` are appended to the first netconvert
     call. ``traffic_lights``: ``default`` (OSM: the mapped signals; MATSim: guessed),
-    ``guess`` (netconvert guesses them), or ``none`` (priority junctions only — SUMO's
+    ``guess`` (netconvert guesses them), ``coordinated`` (guessed static plans on one
+    ``signal_cycle`` with green-wave offsets along the main flows, see
+    :mod:`prebook_sumo.data.signals`), or ``none`` (priority junctions only — SUMO's
     travel times then vary far less around the plan, see the README).
     """
     if traffic_lights not in TRAFFIC_LIGHTS:
         raise NetworkError(f"traffic lights {traffic_lights!r}: choose one of {', '.join(TRAFFIC_LIGHTS)}")
+    if traffic_lights == "coordinated":
+        tls.check_cycle(signal_cycle)
     t0 = time.perf_counter()
     output_dir = Path(output_dir)
     name = name or output_dir.name
@@ -223,7 +238,7 @@ def build_net(
     else:
         raise NetworkError(f"unknown network source kind {kind!r}; use osm, matsim or place")
 
-    options = _with_traffic_lights(options, traffic_lights)
+    options = _with_traffic_lights(options, traffic_lights, signal_cycle)
     raw = work / f"{name}.raw.net.xml"
     log: list[str] = []
     first = ["netconvert", *inputs, *options, *COMMON_OPTIONS, *extra_options, "--output-file", str(raw)]
@@ -267,10 +282,21 @@ def build_net(
             f"after {MAX_SCC_PASSES} passes; inspect {current} (e.g. with netedit)"
         )
     shutil.move(str(current), net_file)
+    signal_info: dict[str, object] = {"mode": traffic_lights}
+    if traffic_lights == "coordinated":
+        done = tls.coordinate(net_file, work, cycle=signal_cycle, seed=COORDINATION_SEED, log=log)
+        commands += done.commands
+        signal_info |= {
+            "cycle_s": done.cycle,
+            "coordinated_by": "tlsCoordinator.py on randomTrips.py routes",
+            "programs": done.programs,
+            "programs_with_offset": done.nonzero_offsets,
+        }
     if removed_total:
         filtered["edges outside the largest strongly connected component (removed)"] = removed_total
     (output_dir / "netconvert.log").write_text("\n".join(log) + "\n")
     manifest = _manifest(name, kind, source, src_path, net_file, commands, filtered, time.perf_counter() - t0)
+    manifest.signals = signal_info
     manifest.write(output_dir / "manifest.json")
     for p in work.glob("*.net.xml"):
         p.unlink()
