@@ -11,6 +11,7 @@ Relative paths in a config file are resolved against that file's directory.
 from __future__ import annotations
 
 import dataclasses
+import re
 import types
 import typing
 from dataclasses import dataclass, field
@@ -200,6 +201,34 @@ class OutputConfig:
     progress: bool = _f(True, "show a progress bar over simulated time")
 
 
+EMISSION_CLASS = r"(HBEFA2|HBEFA3|HBEFA4|PHEMlight|PHEMlight5)/[A-Za-z0-9_.-]+|Energy(/default)?|MMPEVEM|Zero"
+_EMISSION_CLASS_DOC = (
+    "give a SUMO emissionClass such as HBEFA4/PC_petrol_Euro-6ab, HBEFA4/PC_diesel_Euro-6ab or "
+    "HBEFA4/PC_BEV (see SUMO's HBEFA4 class table)"
+)
+
+
+@dataclass(frozen=True)
+class EmissionsConfig:
+    enabled: bool = _f(
+        False,
+        "SUMO's emission model on every vehicle: per-edge emissions of all vehicles and of the fleet "
+        "(edgedata_emissions*.xml.gz) and hourly CO2/NOx totals with the fleet's share in kpis.json",
+    )
+    fleet_class: str = _f(
+        "HBEFA4/PC_petrol_Euro-6ab",
+        "SUMO emissionClass of the fleet, e.g. HBEFA4/PC_BEV for a battery-electric taxi",
+        pattern=EMISSION_CLASS,
+        pattern_doc=_EMISSION_CLASS_DOC,
+    )
+    background_class: str = _f(
+        "HBEFA4/PC_petrol_Euro-4",
+        "SUMO emissionClass of the background cars (CSV background; a route XML keeps its own vTypes)",
+        pattern=EMISSION_CLASS,
+        pattern_doc=_EMISSION_CLASS_DOC,
+    )
+
+
 @dataclass(frozen=True)
 class Config:
     simulation: SimulationConfig = field(default_factory=SimulationConfig)
@@ -210,6 +239,7 @@ class Config:
     service: ServiceConfig = field(default_factory=ServiceConfig)
     operator: OperatorConfig = field(default_factory=OperatorConfig)
     output: OutputConfig = field(default_factory=OutputConfig)
+    emissions: EmissionsConfig = field(default_factory=EmissionsConfig)
     source: str = field(default="<defaults>", metadata={"internal": True})
 
     @property
@@ -359,6 +389,12 @@ def _convert(tp: Any, value: Any, key: str, meta: Any, ctx: _Ctx) -> Any:
             raise ConfigError(f"{ctx.at(key)} = {value!r} must be a file path (a string)")
         p = Path(value).expanduser()
         return p if p.is_absolute() else (ctx.base_dir / p).resolve()
+    if tp is str:
+        if not isinstance(value, str) or not value:
+            raise ConfigError(f"{ctx.at(key)} = {value!r} must be a non-empty string")
+        if meta.get("pattern") and not re.fullmatch(meta["pattern"], value):
+            raise ConfigError(f"{ctx.at(key)} = {value!r} is not allowed; {meta.get('pattern_doc')}")
+        return value
     raise TypeError(f"config field {key} has unsupported type {tp}")  # a bug, not user input
 
 

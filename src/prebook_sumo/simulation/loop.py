@@ -52,9 +52,11 @@ from prebook_sumo.network.live_times import EdgeTimeSmoother, EtaCorrector
 from prebook_sumo.network.oracle import SumoNetwork, TravelTimeFactors, read_travel_time_factors
 from prebook_sumo.planning.operator import Operator
 from prebook_sumo.planning.schedule import Schedule, evaluate, make_trip
+from prebook_sumo.results.emissions import emission_kpis
 from prebook_sumo.results.writers import RequestRecord, RunOutputs, StopRecord
 from prebook_sumo.sumo import StopPlacement, SumoSession
 from prebook_sumo.sumo.background import BackgroundDemand, prepare_background
+from prebook_sumo.sumo.session import EMISSIONS_ALL, EMISSIONS_FLEET
 
 log = logging.getLogger(__name__)
 
@@ -237,6 +239,7 @@ class CoSimulation:
             edgedata_period=cfg.output.edgedata_period,
             route_files=(self.background.route_file,) if self.background else (),
             scale=self.background.scale if self.background else 1.0,
+            emission_class=cfg.emissions.fleet_class if cfg.emissions.enabled else None,
             gui=self.gui,
         )
         online = sorted(
@@ -721,6 +724,15 @@ class CoSimulation:
                 # trips departing after this were never loaded: the run ended before them
                 "simulation_stopped_at": self.stopped_at,
             }
+        if self.cfg.emissions.enabled:
+            all_file, fleet_file = self.output_dir / EMISSIONS_ALL, self.output_dir / EMISSIONS_FLEET
+            if all_file.is_file() and fleet_file.is_file():
+                out["emissions"] = emission_kpis(
+                    all_file,
+                    fleet_file,
+                    fleet_class=self.cfg.emissions.fleet_class,
+                    background_class=self.cfg.emissions.background_class,
+                )
         return out
 
     def _open_customers(self) -> bool:

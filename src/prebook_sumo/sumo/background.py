@@ -69,6 +69,7 @@ def prepare_background(
         return None
     begin = cfg.simulation.start
     until = cfg.simulation.end + cfg.simulation.drain
+    emission = f' emissionClass="{cfg.emissions.background_class}"' if cfg.emissions.enabled else ""
     if src.suffix.lower() == ".xml":
         inside, outside = _count_xml(src, begin, until, reserved_ids)
         return BackgroundDemand(src, inside, outside, cfg.background.scale, src)
@@ -86,7 +87,7 @@ def prepare_background(
         fh.write(
             f"<!-- background traffic: {len(keep)} trips of {src} "
             f"({outside} outside [{begin:g}, {until:g}) s not written) -->\n<routes>\n"
-            f'  <vType id="{BACKGROUND_VTYPE}" vClass="passenger">\n'
+            f'  <vType id="{BACKGROUND_VTYPE}" vClass="passenger"{emission}>\n'
             '    <param key="has.rerouting.device" value="true"/>\n'
             "  </vType>\n"
         )

@@ -27,6 +27,9 @@ from prebook_sumo.errors import SimulationError
 log = logging.getLogger(__name__)
 
 FLEET_VTYPE = "fleet"
+EMISSIONS_ALL = "edgedata_emissions.xml.gz"
+EMISSIONS_FLEET = "edgedata_emissions_fleet.xml.gz"
+EMISSIONS_PERIOD = 3600.0  # s: hourly, what traffic-impact studies report
 HOLD = 1.0e7  # "forever": stops are ended by resume()
 STOP_LENGTH = 8.0  # parking stop area before the stop position [m]
 PARKING = 1  # stop flag
@@ -148,6 +151,7 @@ class SumoSession(SumoProcess):
         extra_additional: tuple[Path, ...] = (),
         route_files: tuple[Path, ...] = (),
         scale: float = 1.0,
+        emission_class: str | None = None,
         gui: bool = False,
     ) -> None:
         self.net_file = Path(net_file)
@@ -160,6 +164,7 @@ class SumoSession(SumoProcess):
         self.extra_additional = extra_additional
         self.route_files = route_files
         self.scale = scale
+        self.emission_class = emission_class
         self.gui = gui
         super().__init__()
 
@@ -186,6 +191,8 @@ class SumoSession(SumoProcess):
             "--ignore-route-errors",
             "false",
         ]
+        if self.emission_class:
+            cmd += ["--device.emissions.probability", "1"]  # emission totals in tripinfo
         if self.route_files:
             # background traffic; --scale applies to loaded demand only, not to the fleet
             # (inserted through the API)
@@ -291,16 +298,32 @@ class SumoSession(SumoProcess):
     # -- files -------------------------------------------------------------------------
     def _write_additional(self) -> Path:
         path = self.output_dir / "sumo_fleet.add.xml"
+        emission = f' emissionClass="{self.emission_class}"' if self.emission_class else ""
         path.write_text(
             "<additional>\n"
             f'  <vType id="{FLEET_VTYPE}" vClass="passenger" personCapacity="4" speedDev="0" sigma="0" '
-            f'decel="{DECEL}"/>\n'
+            f'decel="{DECEL}"{emission}/>\n'
             f'  <edgeData id="fleet_edges" file="{self.output_dir / "edgedata.xml"}" '
             f'period="{self.edgedata_period:g}" excludeEmpty="true" withInternal="true"/>\n'
             # the fleet alone, for traffic-impact studies with background traffic
             f'  <edgeData id="fleet_only_edges" file="{self.output_dir / "edgedata_fleet.xml"}" '
             f'period="{self.edgedata_period:g}" excludeEmpty="true" withInternal="true" '
             f'vTypes="{FLEET_VTYPE}"/>\n'
-            "</additional>\n"
+            + (self._emission_data() if self.emission_class else "")
+            + "</additional>\n"
         )
         return path
+
+    def _emission_data(self) -> str:
+        """Per-edge emissions of all vehicles and of the fleet alone, hourly (gzip: a day
+        of 11,735 edges is tens of MB as plain XML)."""
+        out = ""
+        for ident, name, only in (
+            ("emissions_all", EMISSIONS_ALL, ""),
+            ("emissions_fleet", EMISSIONS_FLEET, f' vTypes="{FLEET_VTYPE}"'),
+        ):
+            out += (
+                f'  <edgeData id="{ident}" type="emissions" file="{self.output_dir / name}" '
+                f'period="{EMISSIONS_PERIOD:g}" excludeEmpty="true" withInternal="true"{only}/>\n'
+            )
+        return out
