@@ -1,0 +1,48 @@
+# Manhattan traffic-impact case: coordinated signals (90 s cycle, green waves along the
+# avenues), the TLC-complement background day, live travel times, the Alonso-Mora operator,
+# emissions of the fleet and of the city.
+#
+# Build the net and the background day first (from the repository root; both git-ignored):
+#
+#   prebook-sumo build-net --matsim ../shared/data/manhattan/manhattan_matsim_network.xml \
+#       --output sumo_net/manhattan_coord --traffic-lights coordinated        # ~2 min
+#   prebook-sumo demand --net sumo_net/manhattan_coord/manhattan_coord.net.xml \
+#       --zones ../shared/data/nyc_tlc/taxi_zones \
+#       --empirical ../shared/data/nyc_tlc/trips_sample_2019-03.csv --n 182569 --seed 43 \
+#       --output sumo_net/manhattan_coord/background_day.csv
+#
+# The ride-pooling requests are those of the base case (sumo_net/manhattan/requests_day_20k.csv:
+# the coordinated net has the same edges, both are built from the same MATSim network).
+simulation:
+  start: 0
+  end: 86400
+  seed: 42
+network:
+  net_file: ../sumo_net/manhattan_coord/manhattan_coord.net.xml
+  factors_file: ../../shared/data/nyc_tlc/travel_time_factors_2018-11-12_hourly.csv  # pre-booking plan only
+  travel_times: live
+  live_interval: 300
+  live_smoothing: 0.3
+background:
+  file: ../sumo_net/manhattan_coord/background_day.csv
+  scale: 1.0
+fleet:
+  size: 200
+  capacity: 4
+demand:
+  source: file
+  file: ../sumo_net/manhattan/requests_day_20k.csv
+  prebooking_share: 0.25
+operator:
+  online: alonso_mora
+  prebooking: fbo
+  repositioning: true
+  alonso_mora:
+    candidate_vehicles: 20
+emissions:
+  enabled: true
+  fleet_class: HBEFA4/PC_petrol_Euro-6ab
+  background_class: HBEFA4/PC_petrol_Euro-4
+output:
+  dir: ../output/manhattan_traffic
+  progress: true
