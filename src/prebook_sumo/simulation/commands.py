@@ -118,6 +118,7 @@ def open_session(
         fcd_period=cfg.output.fcd_period,
         route_files=(background.route_file,) if background else (),
         scale=background.scale if background else 1.0,
+        emission_class=cfg.emissions.fleet_class if cfg.emissions.enabled else None,
         gui=gui,
     )
 

@@ -40,6 +40,7 @@ from prebook_sumo.model import (
 )
 from prebook_sumo.planning.operator import Operator
 from prebook_sumo.planning.schedule import Schedule, evaluate, make_trip
+from prebook_sumo.results.emissions import emission_section
 from prebook_sumo.results.repositionings import REPOSITIONINGS_FILE, RepositionRow, write_repositionings
 from prebook_sumo.results.run_dir import config_inputs, run_folder
 from prebook_sumo.results.writers import RunFiles, StopReason, requests_frame, stops_frame
@@ -319,6 +320,7 @@ class CoSimulation:
         odometers = final_odometers(self.session, self.vehicles)
         extra = self._extra_kpis()
         self.close()
+        extra |= emission_section(self.cfg, self.output_dir)  # SUMO writes them when it closes
         kpis, requests, stops = self.files.write(
             records=list(self.ledger),
             stops=self.stops,

@@ -70,6 +70,7 @@ class BackgroundTrips:
     scale: float
     begin: float
     until: float
+    emission_class: str | None = None  # SUMO emissionClass of the cars (emissions.enabled)
 
     @property
     def is_route_file(self) -> bool:
@@ -88,9 +89,10 @@ def load_background(
     begin = cfg.simulation.start
     until = cfg.simulation.end + cfg.simulation.drain
     scale = cfg.background.scale
+    emission = cfg.emissions.background_class if cfg.emissions.enabled else None
     if src.suffix.lower() == ".xml":
         inside, outside = _count_xml(src, begin, until, reserved_ids)
-        return BackgroundTrips(src, (), inside, outside, scale, begin, until)
+        return BackgroundTrips(src, (), inside, outside, scale, begin, until, emission)
     try:
         trips = read_requests(src, edge_lengths=edge_lengths)
     except DemandError as exc:
@@ -101,7 +103,7 @@ def load_background(
     outside = len(trips) - len(keep)
     if outside:
         log.info("background: %d of %d trips depart outside the simulated window", outside, len(trips))
-    return BackgroundTrips(src, tuple(keep), len(keep), outside, scale, begin, until)
+    return BackgroundTrips(src, tuple(keep), len(keep), outside, scale, begin, until, emission)
 
 
 def write_background(bg: BackgroundTrips, output_dir: Path) -> BackgroundDemand:
@@ -111,11 +113,12 @@ def write_background(bg: BackgroundTrips, output_dir: Path) -> BackgroundDemand:
         return BackgroundDemand(bg.source, bg.inside, bg.outside, bg.scale, bg.source)
     output_dir.mkdir(parents=True, exist_ok=True)
     path = output_dir / ROUTE_FILE
+    emission = f' emissionClass="{bg.emission_class}"' if bg.emission_class else ""
     with path.open("w") as fh:
         fh.write(
             f"<!-- background traffic: {len(bg.cars)} trips of {bg.source} "
             f"({bg.outside} outside [{bg.begin:g}, {bg.until:g}) s not written) -->\n<routes>\n"
-            f'  <vType id="{BACKGROUND_VTYPE}" vClass="passenger">\n'
+            f'  <vType id="{BACKGROUND_VTYPE}" vClass="passenger"{emission}>\n'
             '    <param key="has.rerouting.device" value="true"/>\n'
             "  </vType>\n"
         )
