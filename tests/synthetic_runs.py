@@ -20,6 +20,7 @@ from pathlib import Path
 import pandas as pd
 import yaml
 
+from prebook_sumo.results.run_dir import RunState, write_marker
 from prebook_sumo.results.writers import REQUEST_COLUMNS, STOP_COLUMNS
 
 MAX_WAIT = 360.0
@@ -135,6 +136,7 @@ def write_run(
     }
     (folder / "config.resolved.yaml").write_text(yaml.safe_dump(cfg))
     (folder / "kpis.json").write_text(json.dumps({"interrupted": interrupted}))
+    write_marker(folder, RunState.STOPPED if interrupted else RunState.COMPLETE, command="run")
     return folder
 
 

@@ -272,6 +272,7 @@ class RunFiles:
             suboptimal_batches=stats.suboptimal_batches,
             push_errors=stats.push_errors,
             interrupted=stats.interrupted,
+            step_length=cfg.simulation.step_length,
         )
         edgedata = self.dir / "edgedata.xml"
         kpis = compute_kpis(
