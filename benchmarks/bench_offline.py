@@ -10,19 +10,32 @@ work grows linearly with the number of requests at a fixed rate (Insertion: one 
 at a time; FBO: one window per batch of equal size), so the full-day time is
 extrapolated as runtime / fraction (printed as such, not measured).
 
+Planner variants (``--planners``, comma list): ``I`` (insertion), ``FBO`` (the config
+defaults), ``FBO-cpsat`` / ``FBO-highs`` (flow ILP by CP-SAT / HiGHS, bundles start at
+their ``t_e`` only, as FBO did first), ``FBO-cpsat-latest`` / ``FBO-highs-latest`` (with
+the later start copies of bundles, ``--start-step`` apart). ``--csv FILE`` appends one row
+per planner run (for ``benchmarks/results/``).
+
     python benchmarks/bench_offline.py --fraction 0.1
     python benchmarks/bench_offline.py --fraction 1.0   # the full day (slow)
+    # the Manhattan day with the hourly TLC travel-time factors, one planner per process
+    python benchmarks/bench_offline.py --net sumo_net/manhattan/manhattan.net.xml --fraction 1 \
+        --requests-per-day 5000 --factors ../shared/data/nyc_tlc/travel_time_factors_2018-11-12_hourly.csv \
+        --planners FBO-highs-latest --csv benchmarks/results/fbo_manhattan.csv
 """
 
 from __future__ import annotations
 
 import argparse
+import csv
 import time
+from dataclasses import replace
 from pathlib import Path
 
 from prebook_sumo.config import FboConfig, InsertionConfig
 from prebook_sumo.model import ServiceParams
-from prebook_sumo.network.oracle import SumoNetwork
+from prebook_sumo.network.oracle import SumoNetwork, read_travel_time_factors
+from prebook_sumo.planning.interfaces import PrebookingPlanner
 from prebook_sumo.planning.offline.fbo import FboPlanner
 from prebook_sumo.planning.offline.insertion import InsertionPlanner
 from prebook_sumo.studies.offline import make_instance
@@ -37,14 +50,18 @@ def main(argv: list[str] | None = None) -> None:
     ap.add_argument("--vehicles", type=int, default=200)
     ap.add_argument("--fraction", type=float, default=0.1, help="share of the day simulated (0, 1]")
     ap.add_argument("--seed", type=int, default=0)
-    ap.add_argument("--time-limit", type=float, default=30.0, help="FBO CP-SAT limit per window [s]")
-    ap.add_argument("--planners", default="I,FBO", help="comma list of I, FBO")
+    ap.add_argument("--time-limit", type=float, default=30.0, help="FBO solver limit per window [s]")
+    ap.add_argument("--start-step", type=float, default=60.0, help="FBO start copies spacing [s]")
+    ap.add_argument("--factors", type=Path, help="hourly travel-time factor CSV (default: constant 1)")
+    ap.add_argument("--planners", default="I,FBO", help="comma list of " + ", ".join(VARIANTS))
+    ap.add_argument("--csv", type=Path, help="append one result row per planner to this CSV")
     args = ap.parse_args(argv)
     if not 0 < args.fraction <= 1:
         ap.error("--fraction must be in (0, 1]")
     params = ServiceParams()
     t0 = time.perf_counter()
-    net = SumoNetwork(args.net)
+    factors = read_travel_time_factors(args.factors) if args.factors else None
+    net = SumoNetwork(args.net, factors)
     trips, vehicles = make_instance(
         net,
         args.seed,
@@ -58,29 +75,78 @@ def main(argv: list[str] | None = None) -> None:
         f"{len(vehicles)} vehicles, horizon {DAY * args.fraction / 3600:.1f} h: "
         f"{time.perf_counter() - t0:.1f} s to set up"
     )
-    planners = {
-        "I": InsertionPlanner(InsertionConfig()),
-        "FBO": FboPlanner(FboConfig(time_limit=args.time_limit)),
-    }
-    for name in args.planners.split(","):
-        planner = planners[name.strip()]
+    for name in (n.strip() for n in args.planners.split(",")):
+        if name not in VARIANTS:
+            ap.error(f"unknown planner {name!r}; choose from {', '.join(VARIANTS)}")
+        planner = VARIANTS[name](args)
         result = planner(trips, vehicles, net, params)
+        row = {
+            "planner": name,
+            "repr": repr(planner),
+            "net": args.net.name,
+            "factors": args.factors.name if args.factors else "",
+            "fraction": args.fraction,
+            "n_requests": len(trips),
+            "n_vehicles": len(vehicles),
+            "served": len(result.accepted),
+            "objective_eur": round(result.objective, 3),
+            "runtime_s": round(result.runtime, 1),
+        }
         extra = ""
         if isinstance(planner, FboPlanner):
             stats = planner.last_stats
-            solve = sum(s.solve_seconds for s in stats)
-            statuses = sorted({s.status for s in stats})
+            row |= {
+                "windows": len(stats),
+                "optimal_windows": sum(s.status == "OPTIMAL" for s in stats),
+                "solver_s": round(sum(s.solve_seconds for s in stats), 1),
+                "graph_s": round(sum(s.graph_seconds for s in stats), 1),
+                "max_bundles_per_window": max(s.n_bundles for s in stats),
+                "max_edges_per_window": max(s.n_edges for s in stats),
+                "dropped_bundles": sum(s.dropped for s in stats),
+            }
             extra = (
-                f"; {len(stats)} windows, max {max(s.n_bundles for s in stats)} bundles / "
-                f"{max(s.n_edges for s in stats)} edges per window, solver {solve:.1f} s, "
-                f"statuses {statuses}"
+                f"; {len(stats)} windows ({row['optimal_windows']} optimal), max "
+                f"{row['max_bundles_per_window']} bundles / {row['max_edges_per_window']} edges per window, "
+                f"solver {row['solver_s']} s, "
+                f"graph {row['graph_s']} s, statuses {sorted({s.status for s in stats})}, "
+                f"dropped {row['dropped_bundles']}"
             )
         print(
-            f"{planner!r}: served {len(result.accepted)}/{len(trips)}, objective {result.objective:.1f} €, "
+            f"{name} {planner!r}: served {len(result.accepted)}/{len(trips)}, "
+            f"objective {result.objective:.1f} €, "
             f"runtime {result.runtime:.1f} s (full day extrapolated: {result.runtime / args.fraction:.0f} s)"
             f"{extra}",
             flush=True,
         )
+        if args.csv:
+            new = not args.csv.exists()
+            with args.csv.open("a", newline="") as f:
+                writer = csv.DictWriter(f, fieldnames=list(row))
+                if new:
+                    writer.writeheader()
+                writer.writerow(row)
+
+
+def _fbo(solver: str | None, latest: bool | None):
+    def make(args: argparse.Namespace) -> PrebookingPlanner:
+        config = FboConfig(time_limit=args.time_limit, start_step=args.start_step)
+        if solver is not None:
+            config = replace(config, solver=solver)
+        if latest is not None:
+            config = replace(config, latest_start=latest)
+        return FboPlanner(config)
+
+    return make
+
+
+VARIANTS = {
+    "I": lambda args: InsertionPlanner(InsertionConfig()),
+    "FBO": _fbo(None, None),
+    "FBO-cpsat": _fbo("cpsat", False),
+    "FBO-highs": _fbo("highs", False),
+    "FBO-cpsat-latest": _fbo("cpsat", True),
+    "FBO-highs-latest": _fbo("highs", True),
+}
 
 
 if __name__ == "__main__":

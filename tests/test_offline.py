@@ -3,6 +3,7 @@ plus planner-specific checks and a smoke run of the study tool."""
 
 from __future__ import annotations
 
+import math
 import random
 from collections import Counter
 
@@ -11,6 +12,7 @@ import pytest
 from prebook_sumo.config import FboConfig, InsertionConfig
 from prebook_sumo.model import Request, RequestKind, StopKind, VehicleState
 from prebook_sumo.planning.offline.fbo import (
+    Edge,
     EndState,
     FboPlanner,
     _is_solution,
@@ -20,6 +22,7 @@ from prebook_sumo.planning.offline.fbo import (
     make_batches,
     solve_window,
 )
+from prebook_sumo.planning.offline.fbo_graph import EdgeMemo
 from prebook_sumo.planning.offline.insertion import InsertionPlanner, VehiclePlan, fast_best_insertion
 from prebook_sumo.planning.schedule import best_insertion, evaluate, make_trip
 
@@ -31,6 +34,13 @@ PLANNERS = {
     "insertion": lambda: InsertionPlanner(InsertionConfig(n_insert_max_v=25)),
     "insertion_1": lambda: InsertionPlanner(InsertionConfig(n_insert_max_v=1)),
     "fbo": lambda: FboPlanner(FboConfig(n_batch_c=1, n_batch_max_s=4, time_limit=5.0)),
+    "fbo_cpsat": lambda: FboPlanner(FboConfig(n_batch_c=1, n_batch_max_s=4, time_limit=5.0, solver="cpsat")),
+    "fbo_latest": lambda: FboPlanner(
+        FboConfig(n_batch_c=1, n_batch_max_s=4, time_limit=5.0, latest_start=True)
+    ),
+    "fbo_cpsat_latest": lambda: FboPlanner(
+        FboConfig(n_batch_c=1, n_batch_max_s=4, time_limit=5.0, solver="cpsat", latest_start=True)
+    ),
     "fbo_one_window": lambda: FboPlanner(FboConfig(n_batch_c=10, n_batch_max_s=3, time_limit=5.0)),
 }
 
@@ -213,6 +223,144 @@ def test_bundles_run_identically_when_chained():
         assert ev.feasible, ev.reason
         total += ev.objective
     assert total == pytest.approx(sol.objective, abs=1e-6)
+
+
+def reference_edges(states, bundles, oracle, params, max_in_edges=None, prune=False):
+    """The connection graph by the plain double loop (what the fast version must equal)."""
+    c = params.c_dis_per_m
+    eps = 1e-6
+    reached = set()
+    by_head = {}
+    for n in sorted(range(len(bundles)), key=lambda n: bundles[n].start):
+        b = bundles[n]
+        into = []
+        for k, s in enumerate(states):
+            a = s.time + oracle.travel_time(s.position, b.origin, s.time)
+            if b.after + eps < a <= b.start + eps:
+                into.append(Edge(k, n, True, c * oracle.distance(s.position, b.origin) + b.objective))
+        for m, t in enumerate(bundles):
+            if m == n or t.end > b.start + eps or t.requests & b.requests or (prune and m not in reached):
+                continue
+            a = t.end + oracle.travel_time(t.destination, b.origin, t.end)
+            if b.after + eps < a <= b.start + eps:
+                into.append(Edge(m, n, False, c * oracle.distance(t.destination, b.origin) + b.objective))
+        if into:
+            reached.add(n)
+        if max_in_edges is not None:
+            cut = []
+            for from_vehicle in (True, False):
+                part = [e for e in into if e.from_vehicle is from_vehicle]
+                if len(part) > max_in_edges:
+                    part = sorted(
+                        part,
+                        key=lambda e: (
+                            e.cost,
+                            0 if e.from_vehicle else -len(bundles[e.tail].requests),
+                            e.tail,
+                        ),
+                    )[:max_in_edges]
+                cut += part
+            into = cut
+        by_head[n] = into
+    return [e for n in range(len(bundles)) for e in by_head[n]]
+
+
+@pytest.mark.parametrize("start_step", [None, 60.0, 45.0])
+@pytest.mark.parametrize("max_in_edges", [None, 3, 25])
+@pytest.mark.parametrize("seed", range(3))
+@pytest.mark.parametrize("prune", [False, True])
+def test_connection_edges_equal_the_double_loop(seed, max_in_edges, start_step, prune):
+    """The vectorised connection graph has the double loop's edges, order and costs, also
+    when a memo from an earlier window is reused."""
+    trips, vehicles = random_instance(seed, n_requests=14, n_vehicles=4)
+    by_id = {t.id: t for t in trips}
+    bundles = [
+        b
+        for j, batch in enumerate(make_batches(trips, 5))
+        for b in batch_bundles(
+            batch, j, by_id, ORACLE, PARAMS, max_grade=3, max_bundles=None, start_step=start_step
+        )
+    ]
+    states = [EndState(v.id, v.position, v.time) for v in vehicles]
+    memo = EdgeMemo()
+    connection_edges(
+        states, bundles[: len(bundles) // 2], ORACLE, PARAMS, max_in_edges=max_in_edges, memo=memo
+    )
+    fast = connection_edges(states, bundles, ORACLE, PARAMS, max_in_edges=max_in_edges, memo=memo)
+    expected = reference_edges(states, bundles, ORACLE, PARAMS, max_in_edges)
+    assert fast == expected
+    assert any(not e.from_vehicle for e in expected) and any(e.from_vehicle for e in expected)
+
+
+def test_start_copies_are_feasible_later_starts():
+    """Each start copy lies in its first pick-up's window, after the previous copy of the
+    same bundle, and its objective and end are those of evaluate from that start."""
+    trips, _ = random_instance(4, n_requests=8)
+    by_id = {t.id: t for t in trips}
+    bundles = batch_bundles(trips, 0, by_id, ORACLE, PARAMS, max_grade=3, max_bundles=None, start_step=60.0)
+    copies = [b for b in bundles if b.after > -math.inf]
+    assert copies
+    for b in copies:
+        first = by_id[b.stops[0].request_id]
+        assert first.earliest_pickup <= b.after < b.start <= first.latest_pickup
+        assert any(o.requests == b.requests and o.start == b.after for o in bundles)
+        ev = evaluate(VehicleState("x", b.origin, b.start), b.stops, by_id, ORACLE, PARAMS)
+        assert ev.feasible and ev.objective == pytest.approx(b.objective) and ev.end_time == b.end
+
+
+def test_latest_start_serves_a_late_reachable_request():
+    """A vehicle 100 s too far to be at a pick-up by its t_e still serves it with start
+    copies (the pick-up may wait 360 s); without them FBO rejects it."""
+    trip = prebooking("r", 0.0, (1000, 0), (2000, 0))  # 100 s away from v0 at 10 m/s
+    vehicles = [VehicleState("v0", pos(0, 0), 0.0)]
+    off = FboPlanner(FboConfig(latest_start=False))([trip], vehicles, ORACLE, PARAMS)
+    on = FboPlanner(FboConfig(latest_start=True))([trip], vehicles, ORACLE, PARAMS)
+    check_result(on, [trip], vehicles)
+    assert off.accepted == set() and on.accepted == {"r"}
+
+
+class RushHourOracle(PlaneOracle):
+    """Travel times 3x slower before t = 900 s: a later departure can arrive earlier,
+    the case in which a start copy's planned times are not an upper bound."""
+
+    def travel_time(self, a, b, t=0.0):
+        return super().travel_time(a, b, t) * (3.0 if t < 900.0 else 1.0)
+
+
+@pytest.mark.parametrize("solver", ["highs", "cpsat"])
+def test_latest_start_plans_stay_feasible_when_later_is_faster(solver):
+    """With travel times that fall with a later departure, FBO with start copies still
+    hands out only feasible plans (the audit inside the planner re-checks them)."""
+    oracle = RushHourOracle(speed=10.0)
+    for seed in range(6):
+        rng = random.Random(seed)
+        reqs = [
+            random_request(rng, f"r{i:02d}", round(rng.uniform(600, 1200)), kind=RequestKind.PREBOOKED)
+            for i in range(14)
+        ]
+        trips = [make_trip(r, oracle, PARAMS) for r in reqs]
+        vehicles = [random_vehicle(rng, f"v{k}", 0.0) for k in range(3)]
+        planner = FboPlanner(
+            FboConfig(n_batch_c=1, n_batch_max_s=4, time_limit=5.0, solver=solver, latest_start=True)
+        )
+        result = planner(trips, vehicles, oracle, PARAMS)
+        by_id = {t.id: t for t in trips}
+        for v in vehicles:
+            assert evaluate(v, result.schedules[v.id], by_id, oracle, PARAMS).feasible
+        assert result.accepted
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_backends_reach_the_same_objective(seed):
+    """HiGHS and CP-SAT prove the same window optimum (to the integer cost unit)."""
+    trips, vehicles = random_instance(seed, n_requests=10, n_vehicles=3)
+    by_id = {t.id: t for t in trips}
+    bundles = batch_bundles(trips, 0, by_id, ORACLE, PARAMS, max_grade=3, max_bundles=None, start_step=120.0)
+    states = [EndState(v.id, v.position, v.time) for v in vehicles]
+    edges = connection_edges(states, bundles, ORACLE, PARAMS, max_in_edges=10, prune=True)
+    sols = {s: solve_window(states, bundles, edges, time_limit=10.0, solver=s) for s in ("highs", "cpsat")}
+    assert {s.status for s in sols.values()} == {"OPTIMAL"}
+    assert sols["highs"].objective == pytest.approx(sols["cpsat"].objective, abs=1e-3 * len(edges))
 
 
 def test_bundle_start_respects_earliest_pickup():

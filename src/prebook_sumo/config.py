@@ -163,7 +163,12 @@ class FboConfig:
     n_batch_c: int = _f(2, "N_batch^c: batches in a rolling window after the fixed one", **_range(0))
     n_batch_max_s: int = _f(20, "N_batch^max,s: requests per batch", **_range(1))
     time_limit: float = _f(30.0, "solver time limit per window [s]", **_range(0, lo_open=True))
-    num_workers: int = _f(2, "CP-SAT threads", **_range(1, 64))
+    num_workers: int = _f(2, "solver threads", **_range(1, 64))
+    solver: Literal["cpsat", "highs"] = _f("cpsat", "flow-ILP solver per window: CP-SAT or HiGHS")
+    latest_start: bool = _f(
+        False, "a bundle may also start later than its first t_e (start copies every start_step s)"
+    )
+    start_step: float = _f(60.0, "spacing of a bundle's later start copies [s]", **_range(0, lo_open=True))
     max_grade: int = _f(3, "largest request bundle (requests); larger can be better but slower", **_range(1))
     max_bundles: int = _f(5000, "cap on bundles per batch (a cap can lose optimality)", **_range(1))
     max_in_edges: int = _f(
