@@ -22,8 +22,9 @@ every batch.
 from __future__ import annotations
 
 import logging
+import time
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 
 from prebook_sumo.config import Config
 from prebook_sumo.model import (
@@ -165,8 +166,30 @@ def split_by_horizon(
     return HorizonSplit(visible, tail, pinned, end)
 
 
+@dataclass
+class OperatorTimings:
+    """Where the operator's wall time went (counters for ``benchmarks/bench_day.py``).
+
+    ``batch_seconds`` holds each online batch's whole time (horizon split and widening
+    included); ``build_seconds`` / ``solve_seconds`` sum the assigners' own split of it
+    (bundle building, ILP) from :class:`~prebook_sumo.planning.interfaces.BatchStats`.
+    """
+
+    offline_seconds: float = 0.0
+    reposition_seconds: float = 0.0
+    build_seconds: float = 0.0
+    solve_seconds: float = 0.0
+    batch_seconds: list[float] = field(default_factory=list)
+    columns: list[int] = field(default_factory=list)
+    suboptimal: int = 0
+
+
 class Operator:
-    """Answers requests and keeps every vehicle's plan (see module docstring)."""
+    """Answers requests and keeps every vehicle's plan (see module docstring).
+
+    ``record``: if set, called with every batch's :class:`OnlineProblem` before it is
+    solved (to dump real batches as test fixtures, see ``benchmarks/bench_day.py``).
+    """
 
     def __init__(self, config: Config, oracle: NetworkOracle, params: ServiceParams) -> None:
         self.config = config
@@ -175,6 +198,8 @@ class Operator:
         self.online = ONLINE[config.operator.online](config)
         self._prebooking_factory = PREBOOKING[config.operator.prebooking]
         self.trips: dict[RequestId, TripSpec] = {}
+        self.timings = OperatorTimings()
+        self.record: Callable[[OnlineProblem], None] | None = None
 
     def add_trips(self, trips: Sequence[TripSpec]) -> None:
         for trip in trips:
@@ -182,8 +207,10 @@ class Operator:
 
     def prebook(self, trips: Sequence[TripSpec], vehicles: Sequence[VehicleState]) -> OfflineResult:
         self.add_trips(trips)
+        t0 = time.perf_counter()
         planner = self._prebooking_factory(self.config)
         result = planner(trips, vehicles, self.oracle, self.params)
+        self.timings.offline_seconds += time.perf_counter() - t0
         log.info(
             "pre-booking: %d accepted, %d rejected in %.1f s",
             len(result.accepted),
@@ -201,6 +228,7 @@ class Operator:
     ) -> list[RepositionMove]:
         """Reactive repositioning of idle vehicles (nothing on board, no on-demand stop
         planned; a planned pre-booked pick-up next is allowed, see the eligibility rule)."""
+        t0 = time.perf_counter()
         candidates = []
         for v in vehicles:
             plan = plans[v.id]
@@ -211,7 +239,9 @@ class Operator:
                 first = plan[0]
                 nxt = (first.position, self.trips[first.request_id].earliest_pickup)
             candidates.append(RepositionCandidate(v, nxt))
-        return assign_repositioning(t, candidates, targets, self.oracle, t_repo=self.config.operator.t_repo)
+        moves = assign_repositioning(t, candidates, targets, self.oracle, t_repo=self.config.operator.t_repo)
+        self.timings.reposition_seconds += time.perf_counter() - t0
+        return moves
 
     def batch(
         self,
@@ -220,6 +250,7 @@ class Operator:
         plans: Mapping[VehicleId, Schedule],
         new: Sequence[RequestId],
     ) -> OnlineDecision:
+        t0 = time.perf_counter()
         op = self.config.operator
         trips = dict(self.trips)
         states: list[VehicleState] = []
@@ -242,9 +273,17 @@ class Operator:
             if split.pinned or late:
                 pinned[v.id] = split.pinned | late
         problem = OnlineProblem(t, tuple(states), visible, tuple(new), trips, pinned)
+        if self.record is not None:
+            self.record(problem)
         decision = self.online(problem, self.oracle, self.params)
         full = {vid: tuple(decision.plans[vid]) + tails[vid] for vid in visible}
         _check_decision(problem, decision, full)
+        st, tm = decision.stats, self.timings
+        tm.build_seconds += st.build_seconds
+        tm.solve_seconds += st.solve_seconds
+        tm.columns.append(st.n_bundles)
+        tm.suboptimal += not st.optimal
+        tm.batch_seconds.append(time.perf_counter() - t0)
         return replace(decision, plans=full)
 
 

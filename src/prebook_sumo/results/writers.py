@@ -15,6 +15,7 @@ from __future__ import annotations
 import csv
 import json
 import math
+import time
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -158,9 +159,11 @@ class StopRecord:
 
 
 class RunOutputs:
-    """Writes one run folder."""
+    """Writes one run folder. ``io_seconds`` counts the time spent writing (for
+    ``benchmarks/bench_day.py``)."""
 
     def __init__(self, output_dir: Path, cfg: Config, params: ServiceParams) -> None:
+        self.io_seconds = 0.0
         self.dir = Path(output_dir)
         self.dir.mkdir(parents=True, exist_ok=True)
         self.cfg = cfg
@@ -175,6 +178,7 @@ class RunOutputs:
         self._stops_fh.close()
 
     def add_stop(self, s: StopRecord) -> None:
+        t0 = time.perf_counter()
         self._stops.writerow(
             [
                 s.vehicle,
@@ -191,6 +195,7 @@ class RunOutputs:
                 f"{s.planned_arrival:.2f}",
             ]
         )
+        self.io_seconds += time.perf_counter() - t0
 
     def write(
         self,
@@ -214,6 +219,7 @@ class RunOutputs:
         times, background demand) to the KPIs."""
         from prebook_sumo.results.kpi import RunInfo, background_trips, compute_kpis
 
+        t0 = time.perf_counter()
         self._stops_fh.close()
         requests = pd.DataFrame([rec.row() for rec in records.values()], columns=list(REQUEST_COLUMNS))
         requests.to_csv(self.dir / "requests.csv", index=False)
@@ -247,6 +253,7 @@ class RunOutputs:
         (self.dir / "kpis.json").write_text(
             json.dumps(kpis, indent=2, allow_nan=False, default=_json_default)
         )
+        self.io_seconds += time.perf_counter() - t0
         return kpis
 
 

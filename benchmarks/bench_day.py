@@ -1,0 +1,100 @@
+"""Where a co-simulation run's wall time goes: SUMO, bundle building, ILP, offline
+planning, repositioning, I/O and the rest; batch times, columns per batch, peak memory.
+
+    python benchmarks/bench_day.py [CONFIG] [--hours H] [--set key=value ...] [--output DIR]
+                                   [--record FILE.pkl.gz]
+
+CONFIG defaults to ``configs/manhattan_base.yaml`` (the whole base day; build its net and
+demand first, see that file). ``--hours H`` simulates only the first ``H`` hours from
+``simulation.start``. ``--record`` dumps every online batch's inputs (the problem and the
+travel times it can ask for) for replay tests, see ``tools/record_batches.py``.
+The split comes from counters in the operator (:class:`OperatorTimings`), the run
+outputs (``io_seconds``) and the loop (``sumo_seconds``); timing lives here, never in tests.
+"""
+
+from __future__ import annotations
+
+import argparse
+import resource
+import statistics
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+from prebook_sumo.config import load_config
+from prebook_sumo.simulation.loop import CoSimulation
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("config", nargs="?", type=Path, default=ROOT / "configs" / "manhattan_base.yaml")
+    ap.add_argument("--hours", type=float, default=None, help="hours from simulation.start")
+    ap.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE")
+    ap.add_argument("--output", type=Path, default=None, help="run folder (default: a temporary one)")
+    ap.add_argument("--record", type=Path, default=None, help="dump every batch's inputs to this file")
+    ap.add_argument("--record-vehicles", type=int, default=12, help="vehicles kept per recorded batch")
+    args = ap.parse_args()
+    overrides = ["output.progress=false", *args.overrides]
+    cfg = load_config(args.config, overrides)
+    if args.hours is not None:
+        end = cfg.simulation.start + 3600 * args.hours
+        cfg = load_config(args.config, [f"simulation.end={end}", *overrides])
+    tmp = tempfile.TemporaryDirectory()
+    out = args.output or Path(tmp.name)
+    t0 = time.perf_counter()
+    sim = CoSimulation(cfg, out, progress=False)
+    setup = time.perf_counter() - t0
+    recorder = None
+    if args.record is not None:
+        from record_batches import BatchRecorder  # benchmarks/ is on sys.path when run as a script
+
+        recorder = BatchRecorder(sim.network, sim.params, args.record_vehicles)
+        sim.operator.record = recorder
+    result = sim.run()
+    total = time.perf_counter() - t0
+    if recorder is not None:
+        recorder.save(args.record)
+        print(f"recorded {len(recorder.batches)} batches to {args.record}")
+    report(cfg, sim, result.kpis, setup, total)
+
+
+def report(cfg: object, sim: CoSimulation, kpis: dict, setup: float, total: float) -> None:
+    tm = sim.operator.timings
+    batch_other = sum(tm.batch_seconds) - tm.build_seconds - tm.solve_seconds
+    parts = {
+        "SUMO (steps, reads, pushes)": sim.sumo_seconds,
+        "bundle building (V2RB)": tm.build_seconds,
+        "ILP": tm.solve_seconds,
+        "online batch, other (horizon split, widening, checks)": batch_other,
+        "offline planning": tm.offline_seconds,
+        "repositioning": tm.reposition_seconds,
+        "I/O (stop log, tables, KPIs)": sim.outputs.io_seconds,
+        "setup (net, demand, calibration)": setup,
+    }
+    parts["rest (loop bookkeeping)"] = total - sum(parts.values())
+    print(f"{'part':55s} {'s':>9s} {'share':>6s}")
+    for name, s in parts.items():
+        print(f"{name:55s} {s:9.1f} {100 * s / total:5.1f}%")
+    print(f"{'total wall':55s} {total:9.1f}")
+    bt = sorted(tm.batch_seconds)
+    if bt:
+        p95 = bt[min(len(bt) - 1, round(0.95 * (len(bt) - 1)))]
+        print(
+            f"batches: {len(bt)}, time median {statistics.median(bt):.3f} s, p95 {p95:.3f} s, "
+            f"max {bt[-1]:.3f} s; at the time limit: {tm.suboptimal}"
+        )
+        cols = tm.columns
+        print(f"columns per batch: median {statistics.median(cols):.0f}, max {max(cols)}")
+    sumo = sim.sumo_seconds
+    print(f"wall / SUMO: {total / sumo:.2f}" if sumo > 0 else "wall / SUMO: n/a")
+    rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024**2  # kB on Linux
+    print(f"peak RSS: {rss:.2f} GiB")
+    print(f"served {kpis.get('served')}, rejected {kpis.get('rejected')}")
+    sys.stdout.flush()
+
+
+if __name__ == "__main__":
+    main()
