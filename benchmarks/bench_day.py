@@ -2,12 +2,13 @@
 planning, repositioning, I/O and the rest; batch times, columns per batch, peak memory.
 
     python benchmarks/bench_day.py [CONFIG] [--hours H] [--set key=value ...] [--output DIR]
-                                   [--record FILE.pkl.gz]
+                                   [--record FILE.npz]
 
 CONFIG defaults to ``configs/manhattan_base.yaml`` (the whole base day; build its net and
 demand first, see that file). ``--hours H`` simulates only the first ``H`` hours from
-``simulation.start``. ``--record`` dumps every online batch's inputs (the problem and the
-travel times it can ask for) for replay tests, see ``tools/record_batches.py``.
+``simulation.start``. ``--record FILE.npz`` dumps reduced copies of the online batches (their busiest
+vehicles, new requests and travel times) for replay tests, see
+``prebook_sumo.planning.recording``.
 The split comes from counters in the operator (:class:`OperatorTimings`), the run
 outputs (``io_seconds``) and the loop (``sumo_seconds``); timing lives here, never in tests.
 """
@@ -23,6 +24,7 @@ import time
 from pathlib import Path
 
 from prebook_sumo.config import load_config
+from prebook_sumo.planning.recording import BatchRecorder
 from prebook_sumo.simulation.loop import CoSimulation
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -49,8 +51,6 @@ def main() -> None:
     setup = time.perf_counter() - t0
     recorder = None
     if args.record is not None:
-        from record_batches import BatchRecorder  # benchmarks/ is on sys.path when run as a script
-
         recorder = BatchRecorder(sim.network, sim.params, args.record_vehicles)
         sim.operator.record = recorder
     result = sim.run()

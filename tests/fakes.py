@@ -9,7 +9,10 @@ from __future__ import annotations
 
 import random
 
+import numpy as np
+
 from prebook_sumo.model import Position, Request, RequestKind, ServiceParams, VehicleState
+from prebook_sumo.network.oracle import TravelTimeFactors
 
 
 def pos(x: float, y: float) -> Position:
@@ -32,6 +35,16 @@ class PlaneOracle:
 
     def travel_time(self, a: Position, b: Position, t: float = 0.0) -> float:
         return self.distance(a, b) / self.speed * self.factor
+
+    # what the compiled search needs (see prebook_sumo.planning.kernel): times do not
+    # depend on the hour, so the "free-flow" matrix holds the times themselves
+    factors = TravelTimeFactors.constant(1.0)
+    leg_overhead = 0.0
+
+    def leg_matrices(self, positions: list[Position]) -> tuple[np.ndarray, np.ndarray]:
+        time = np.array([[self.travel_time(a, b) for b in positions] for a in positions], dtype=np.float64)
+        dist = np.array([[self.distance(a, b) for b in positions] for a in positions], dtype=np.float64)
+        return time.reshape(len(positions), len(positions)), dist.reshape(len(positions), len(positions))
 
     def route(self, a: Position, b: Position) -> list[str]:
         return [a.edge] if a.edge == b.edge else [a.edge, b.edge]

@@ -156,6 +156,10 @@ class AlonsoMoraConfig:
     )
     time_limit: float = _f(10.0, "solver time limit per batch [s]", **_range(0, lo_open=True))
     num_workers: int = _f(2, "solver threads", **_range(1, 64))
+    kernel: Literal["compiled", "python"] = _f(
+        "compiled",
+        "stop-order search: compiled (numba, fast) or python (the reference); both decide identically",
+    )
 
 
 @dataclass(frozen=True)

@@ -22,7 +22,7 @@ use it without a running simulation.
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Protocol
@@ -247,6 +247,41 @@ class SumoNetwork:
 
     def distance(self, a: Position, b: Position) -> float:
         return self._between(a, b)[1]
+
+    def leg_matrices(self, positions: Sequence[Position]) -> tuple[np.ndarray, np.ndarray]:
+        """Free-flow times and distances between all ``positions`` (rows: from), each
+        entry computed with the same floating-point operations as
+        :meth:`free_flow_time` / :meth:`distance` (the compiled search relies on it)."""
+        e = np.array([self._idx(p.edge) for p in positions], dtype=np.int64)
+        x = np.array([p.offset for p in positions], dtype=np.float64)
+        n = len(positions)
+        speed, length, edge_time = self._eff_speed[e], self.length[e], self.edge_time[e]
+        row_t = np.empty((n, n))
+        row_d = np.empty((n, n))
+        src_of: dict[int, list[int]] = {}
+        for k, i in enumerate(e.tolist()):
+            src_of.setdefault(i, []).append(k)
+        for i, ks in src_of.items():
+            row = self._row(i)
+            row_t[ks] = row.time[e].astype(np.float64)
+            row_d[ks] = row.dist[e].astype(np.float64)
+        same = e[:, None] == e[None, :]
+        backward = same & (x[None, :] < x[:, None])
+        for k in np.nonzero(backward.any(axis=1))[0]:
+            lt, ld, _ = self._loop_of(int(e[k]))
+            row_t[k, backward[k]] = lt
+            row_d[k, backward[k]] = ld
+        rest_t = ((length - x) / speed)[:, None]
+        rest_d = (length - x)[:, None]
+        time = rest_t + row_t - edge_time[None, :] + (x / speed)[None, :]
+        dist = rest_d + row_d - length[None, :] + x[None, :]
+        forward = same & ~backward
+        d_on = x[None, :] - x[:, None]
+        time[forward] = (d_on / speed[:, None])[forward]
+        dist[forward] = d_on[forward]
+        if not np.all(np.isfinite(time)):
+            raise NetworkError(f"some positions cannot reach each other in {self.net_file}")
+        return time, dist
 
     def route(self, a: Position, b: Position) -> list[EdgeId]:
         """Edges a vehicle at ``a`` drives to reach ``b``: from ``a.edge`` to ``b.edge``."""

@@ -52,14 +52,17 @@ from __future__ import annotations
 
 import logging
 import time
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 
+import numpy as np
+
 from prebook_sumo.config import AlonsoMoraConfig
-from prebook_sumo.model import RequestId, ServiceParams, StopKind, TripSpec, VehicleId, VehicleState
+from prebook_sumo.model import Position, RequestId, ServiceParams, StopKind, TripSpec, VehicleId, VehicleState
 from prebook_sumo.network.oracle import NetworkOracle
 from prebook_sumo.planning.bundles import EXACT_MAX_STOPS, MemoOracle, grow_bundles, shareable_pairs
 from prebook_sumo.planning.interfaces import BatchStats, OnlineDecision, OnlineProblem
+from prebook_sumo.planning.kernel import BatchLegs
 from prebook_sumo.planning.online.ilp import BACKENDS, AssignmentModel, Backend, Column, SolverOptions, solve
 from prebook_sumo.planning.schedule import TIME_EPS, Schedule, evaluate, stops_for
 
@@ -113,17 +116,25 @@ def _candidates(
     batch: _Batch,
     oracle: NetworkOracle,
     k_nearest: int,
+    legs: BatchLegs | None = None,
 ) -> dict[VehicleId, list[TripSpec]]:
-    """Rule (a) and the K-nearest limit: which assignable requests each vehicle may get."""
+    """Rule (a) and the K-nearest limit: which assignable requests each vehicle may get
+    (with ``legs``: every vehicle's arrival at once, the same numbers)."""
     out: dict[VehicleId, list[TripSpec]] = {v.id: [] for v in problem.vehicles}
     owner = {r: v for v, cur in batch.current.items() for r in cur}
+    arrivals = _arrival_rows(problem, legs)
     for r in sorted(batch.accepted | batch.new):
         trip = problem.trips[r]
         reach: list[tuple[float, VehicleId]] = []
-        for v in problem.vehicles:
-            arr = v.time + oracle.travel_time(v.position, trip.request.origin, v.time)
-            if max(arr, trip.earliest_pickup) <= trip.latest_pickup + TIME_EPS:
-                reach.append((arr, v.id))
+        if arrivals is not None:
+            arr_all = arrivals(trip.request.origin)
+            ok = np.maximum(arr_all, trip.earliest_pickup) <= trip.latest_pickup + TIME_EPS
+            reach = [(float(arr_all[k]), problem.vehicles[k].id) for k in np.flatnonzero(ok)]
+        else:
+            for v in problem.vehicles:
+                arr = v.time + oracle.travel_time(v.position, trip.request.origin, v.time)
+                if max(arr, trip.earliest_pickup) <= trip.latest_pickup + TIME_EPS:
+                    reach.append((arr, v.id))
         reach.sort()
         chosen = [vid for _, vid in (reach[:k_nearest] if k_nearest > 0 else reach)]
         if r in owner and owner[r] not in chosen and any(vid == owner[r] for _, vid in reach):
@@ -131,6 +142,24 @@ def _candidates(
         for vid in chosen:
             out[vid].append(trip)
     return out
+
+
+def _arrival_rows(problem: OnlineProblem, legs: BatchLegs | None) -> Callable[[Position], np.ndarray] | None:
+    """``arrivals(p)[k]``: when vehicle ``k`` reaches ``p`` driving from its state, as
+    ``v.time + oracle.travel_time(v.position, p, v.time)`` computes it, from the leg
+    matrices (``None`` without them, or if a vehicle position has no index)."""
+    if legs is None or not all(v.position in legs.index for v in problem.vehicles):
+        return None
+    vpos = np.array([legs.index[v.position] for v in problem.vehicles], dtype=np.int64)
+    vtime = np.array([v.time for v in problem.vehicles], dtype=np.float64)
+    factor = legs.factors[(vtime // 3600).astype(np.int64) % 24]
+
+    def arrivals(p: Position) -> np.ndarray:
+        j = legs.index[p]
+        tt = np.where(vpos == j, 0.0, legs.free_time[vpos, j] * factor + legs.overhead)
+        return vtime + tt
+
+    return arrivals
 
 
 class AlonsoMoraAssigner:
@@ -172,9 +201,10 @@ class AlonsoMoraAssigner:
     ) -> tuple[AssignmentModel, tuple[Schedule, ...]]:
         """The ILP of a batch and each column's schedule (public for benchmarks)."""
         cfg = self.config
+        legs = _batch_legs(problem, oracle) if cfg.kernel == "compiled" else None
         oracle = MemoOracle(oracle)
         batch = _sort_out(problem)
-        cand = _candidates(problem, batch, oracle, cfg.candidate_vehicles)
+        cand = _candidates(problem, batch, oracle, cfg.candidate_vehicles, legs)
         now = problem.time
         settled = [
             problem.trips[r]
@@ -202,6 +232,7 @@ class AlonsoMoraAssigner:
                 max_bundles=cfg.max_bundles_per_vehicle,
                 pair_ok=pair_ok,
                 exact_max_stops=self.exact_max_stops,
+                legs=legs,
             )
             current = batch.current[v.id]
             cur_plan = tuple(problem.plans.get(v.id, ()))
@@ -222,6 +253,24 @@ class AlonsoMoraAssigner:
         )
         self.last_model = model
         return model, tuple(schedules)
+
+
+def _batch_legs(problem: OnlineProblem, oracle: NetworkOracle) -> BatchLegs | None:
+    """Leg matrices between every position the batch's searches can ask about: vehicles,
+    their end constraints, and the stops of every request named (``None`` if the oracle
+    offers no matrices: the Python search is used then)."""
+    named = {s.request_id for plan in problem.plans.values() for s in plan}
+    named.update(problem.new)
+    for v in problem.vehicles:
+        named.update(ob.request_id for ob in v.onboard)
+    for reqs in problem.pinned.values():
+        named.update(reqs)
+    positions = [v.position for v in problem.vehicles]
+    positions += [v.end_constraint.position for v in problem.vehicles if v.end_constraint is not None]
+    for r in sorted(named):
+        req = problem.trips[r].request
+        positions += (req.origin, req.destination)
+    return BatchLegs.build(oracle, positions)
 
 
 def _current_cost(

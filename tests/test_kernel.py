@@ -1,0 +1,156 @@
+"""The compiled stop-order search decides exactly like the Python reference.
+
+Same bundle set, same schedules, bit-identical objectives: on the brute-force instances
+of ``test_bundles.py`` / ``test_alonso_mora.py`` (plane oracle) and on the demo net's
+oracle (hourly factors, leg overhead, same-edge legs).
+"""
+
+from __future__ import annotations
+
+import random
+
+import pytest
+
+from prebook_sumo.config import AlonsoMoraConfig
+from prebook_sumo.model import Onboard, Position, Request, RequestKind, VehicleState
+from prebook_sumo.network.oracle import SumoNetwork, TravelTimeFactors
+from prebook_sumo.planning import kernel
+from prebook_sumo.planning.bundles import best_schedule, grow_bundles
+from prebook_sumo.planning.kernel import BatchLegs
+from prebook_sumo.planning.online.alonso_mora import AlonsoMoraAssigner
+from prebook_sumo.planning.schedule import make_trip, stops_for
+
+from conftest import DEMO_NET
+from fakes import PARAMS, PlaneOracle, pos
+from test_alonso_mora import random_problem
+from test_bundles import random_case
+
+ORACLE = PlaneOracle(speed=10.0)
+
+
+def legs_for(oracle, veh, trips):
+    positions = [veh.position]
+    positions += [p for t in trips.values() for p in (t.request.origin, t.request.destination)]
+    if veh.end_constraint is not None:
+        positions.append(veh.end_constraint.position)
+    return BatchLegs.build(oracle, positions)
+
+
+def same_pool(a, b):
+    assert a.keys() == b.keys()
+    for bundle, (sched, ev) in a.items():
+        sched2, ev2 = b[bundle]
+        assert sched == sched2, bundle
+        assert ev == ev2, bundle  # objective, distance, times: bit for bit
+
+
+@pytest.mark.parametrize("seed", range(60))
+def test_best_schedule_compiled_equals_python(seed):
+    """Same order and evaluation on the best_schedule brute-force instances (and more requests)."""
+    rng = random.Random(1000 + seed)
+    veh, fixed, add, trips = random_case(rng, rng.randint(1, 4), rng.random() < 0.5)
+    legs = legs_for(ORACLE, veh, trips)
+    want = best_schedule(veh, fixed, add, trips, ORACLE, PARAMS)
+    got = best_schedule(veh, fixed, add, trips, ORACLE, PARAMS, legs=legs)
+    assert got == want
+
+
+@pytest.mark.parametrize("seed", range(25))
+def test_grow_bundles_compiled_equals_python(seed):
+    """Same bundle family with the same schedules on the grow_bundles brute-force instances."""
+    rng = random.Random(2000 + seed)
+    veh, fixed, add, trips = random_case(rng, 4 + seed % 3, rng.random() < 0.5, extent=700.0)
+    legs = legs_for(ORACLE, veh, trips)
+    want = grow_bundles(veh, fixed, add, trips, ORACLE, PARAMS, max_grade=4)
+    got = grow_bundles(veh, fixed, add, trips, ORACLE, PARAMS, max_grade=4, legs=legs)
+    same_pool(got, want)
+
+
+def models_equal(problem, oracle, params):
+    fast = AlonsoMoraAssigner(AlonsoMoraConfig(kernel="compiled")).build(problem, oracle, params)
+    ref = AlonsoMoraAssigner(AlonsoMoraConfig(kernel="python")).build(problem, oracle, params)
+    assert fast[0] == ref[0]  # columns: vehicle, bundle, integer cost; hint
+    assert fast[1] == ref[1]  # schedules
+
+
+@pytest.mark.parametrize("pinned", [False, True])
+def test_assignment_model_compiled_equals_python(pinned):
+    """The ILP of every Alonso-Mora brute-force instance is the same with either search."""
+    for seed in range(200 if not pinned else 40):
+        problem = random_problem(random.Random(seed if not pinned else 10_000 + seed), with_pinned=pinned)
+        models_equal(problem, ORACLE, PARAMS)
+
+
+@pytest.fixture(scope="module")
+def hourly_net():
+    factors = TravelTimeFactors(tuple(1.0 + 0.37 * h for h in range(24)))
+    return SumoNetwork(DEMO_NET, factors, leg_overhead=3.25)
+
+
+def test_leg_matrices_match_the_oracle(hourly_net):
+    """Every matrix entry is the oracle's own answer, bit for bit (incl. same-edge legs)."""
+    rng = random.Random(5)
+    edges = [hourly_net.edge_ids[rng.randrange(len(hourly_net.edge_ids))] for _ in range(25)]
+    positions = [Position(e, rng.uniform(0, hourly_net.edge_length(e))) for e in edges]
+    positions += [Position(edges[0], 0.0), Position(edges[0], hourly_net.edge_length(edges[0]))]
+    free, dist = hourly_net.leg_matrices(positions)
+    for i, a in enumerate(positions):
+        for j, b in enumerate(positions):
+            assert free[i, j] == hourly_net.free_flow_time(a, b)
+            assert dist[i, j] == hourly_net.distance(a, b)
+
+
+def test_compiled_search_on_the_demo_net(hourly_net):
+    """With hourly factors (batches across an hour change) and a leg overhead: same pools."""
+    rng = random.Random(7)
+    net = hourly_net
+    checked = 0
+    for case in range(30):
+        t0 = 3600.0 * (case % 3) + rng.choice([0.0, 3300.0, 3550.0])
+        edges = [net.edge_ids[rng.randrange(len(net.edge_ids))] for _ in range(12)]
+        veh = VehicleState("v", Position(edges[0], 0.5 * net.edge_length(edges[0])), t0)
+        trips = {}
+        for k in range(5):
+            o, d = edges[1 + 2 * k], edges[2 + 2 * k]
+            if o == d:
+                continue
+            kind = RequestKind.PREBOOKED if k % 2 else RequestKind.ON_DEMAND
+            r = Request(f"r{k}", kind, 0.0, t0 + rng.uniform(-100, 300), Position(o, 1.0), Position(d, 2.0))
+            trips[r.id] = make_trip(r, net, PARAMS)
+        add = list(trips.values())
+        legs = legs_for(net, veh, trips)
+        want = grow_bundles(veh, (), add, trips, net, PARAMS, max_grade=3)
+        got = grow_bundles(veh, (), add, trips, net, PARAMS, max_grade=3, legs=legs)
+        same_pool(got, want)
+        checked += len(want)
+    assert checked > 30  # the instances are not all empty
+
+
+def test_kernel_is_compiled():
+    """The tests above ran numba's compiled code, not a Python fallback."""
+    assert kernel.order_search.signatures, "order_search was never compiled"
+
+
+def test_ties_and_many_stops_equal_python():
+    """Requests sharing origins (equal-cost orders) and 10-12 stops (where the reference's
+    set order differs from the kernel's): still the same pools."""
+    rng = random.Random(11)
+    largest = 0
+    for _case in range(6):
+        spots = [pos(100 * rng.randint(0, 4), 100 * rng.randint(0, 4)) for _ in range(3)]
+        ob = Request("ob", RequestKind.ON_DEMAND, 0.0, 0.0, pos(0, 0), spots[0])
+        trips = {"ob": make_trip(ob, ORACLE, PARAMS)}
+        veh = VehicleState("v", pos(0, 0), 100.0, (Onboard("ob", 95.0),))
+        fixed = (stops_for(trips["ob"])[1],)
+        for k in range(6):
+            o = spots[k % 2]
+            d = spots[2] if o != spots[2] else pos(900, 900)
+            r = Request(f"r{k}", RequestKind.ON_DEMAND, 100.0, 100.0 + 10 * (k % 3), o, d)
+            trips[r.id] = make_trip(r, ORACLE, PARAMS)
+        add = [t for t in trips.values() if t.id != "ob"]
+        legs = legs_for(ORACLE, veh, trips)
+        want = grow_bundles(veh, fixed, add, trips, ORACLE, PARAMS, max_grade=6)
+        got = grow_bundles(veh, fixed, add, trips, ORACLE, PARAMS, max_grade=6, legs=legs)
+        same_pool(got, want)
+        largest = max(largest, *map(len, want))
+    assert largest >= 4  # schedules of 9+ stops were compared
