@@ -18,7 +18,8 @@ from prebook_sumo.planning import kernel
 from prebook_sumo.planning.bundles import best_schedule, grow_bundles
 from prebook_sumo.planning.kernel import BatchLegs
 from prebook_sumo.planning.online.alonso_mora import AlonsoMoraAssigner
-from prebook_sumo.planning.schedule import make_trip, stops_for
+from prebook_sumo.planning.operator import _planned_start
+from prebook_sumo.planning.schedule import evaluate, make_trip, stops_for
 
 from conftest import DEMO_NET
 from fakes import PARAMS, PlaneOracle, pos
@@ -154,3 +155,24 @@ def test_ties_and_many_stops_equal_python():
         same_pool(got, want)
         largest = max(largest, *map(len, want))
     assert largest >= 4  # schedules of 9+ stops were compared
+
+
+def test_planned_start_equals_relaxed_evaluation():
+    """The horizon split's shortcut gives evaluate's (relaxed) service start, or None where
+    that evaluation is infeasible (broken structure or capacity)."""
+    rng = random.Random(3)
+    n_feasible = n_infeasible = 0
+    for _ in range(300):
+        veh, fixed, add, trips = random_case(rng, rng.randint(1, 4), rng.random() < 0.5)
+        stops = [*fixed, *(s for t in add for s in stops_for(t))]
+        rng.shuffle(stops)
+        if rng.random() < 0.2 and stops:
+            stops.append(stops[0])  # a stop twice
+        plan = tuple(stops)
+        for k in range(len(plan)):
+            ev = evaluate(veh, plan, trips, ORACLE, PARAMS, with_timings=True, relaxed=True)
+            want = ev.timings[k].service_start if ev.feasible else None
+            assert _planned_start(veh, plan, k, trips, ORACLE, PARAMS) == want
+            n_feasible += ev.feasible
+            n_infeasible += not ev.feasible
+    assert n_feasible > 50 and n_infeasible > 50

@@ -50,11 +50,10 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Mapping, Sequence
 
-import numpy as np
-
 from prebook_sumo.model import Position, RequestId, ServiceParams, Stop, StopKind, TripSpec, VehicleState
 from prebook_sumo.network.oracle import NetworkOracle, SumoNetwork
-from prebook_sumo.planning.kernel import AMBIGUOUS, MAX_STOPS, BatchLegs, order_search
+from prebook_sumo.planning.compiled import VehicleSearch, compiled_search
+from prebook_sumo.planning.kernel import MAX_STOPS, BatchLegs
 from prebook_sumo.planning.schedule import TIME_EPS, Evaluation, Schedule, evaluate, insertions, stops_for
 
 EXACT_MAX_STOPS = 12
@@ -307,7 +306,7 @@ def best_schedule(
     else:
         found: Sequence[int] | bool | None = False
         if legs is not None and len(stops) <= MAX_STOPS and legs.covers_vehicle(vehicle, stops):
-            found = _compiled_search(vehicle, stops, trips, params, legs, bound)
+            found = compiled_search(vehicle, stops, trips, params, legs, bound)
         if found is False:  # the reference search
             search = _OrderSearch(vehicle, stops, trips, oracle, params)
             search.run(bound)
@@ -325,52 +324,6 @@ def best_schedule(
     if not ev.feasible:  # the search mirrors evaluate; a mismatch is a bug
         raise AssertionError(f"best_schedule found an order evaluate rejects: {ev.reason}")
     return schedule, ev
-
-
-def _compiled_search(
-    vehicle: VehicleState,
-    stops: Sequence[Stop],
-    trips: Mapping[RequestId, TripSpec],
-    params: ServiceParams,
-    legs: BatchLegs,
-    bound: float,
-) -> list[int] | bool | None:
-    """:class:`_OrderSearch` ``.run(bound)`` done by the compiled kernel: the best order
-    (stop indices), ``None`` if none beats ``bound``, or ``False`` if the reference must
-    decide (see :data:`~prebook_sumo.planning.kernel.ORDERED_STOPS`)."""
-    index = legs.index
-    rid_of: dict[RequestId, int] = {ob.request_id: k for k, ob in enumerate(vehicle.onboard)}
-    ride = [ob.pickup_time for ob in vehicle.onboard]
-    n = len(stops)
-    spos = np.empty(n, dtype=np.int64)
-    is_pick = np.empty(n, dtype=np.bool_)
-    srid = np.empty(n, dtype=np.int64)
-    info = np.empty((3, n))
-    for k, s in enumerate(stops):
-        trip = trips[s.request_id]
-        spos[k] = index[s.position]
-        is_pick[k] = s.kind is StopKind.PICKUP
-        r = rid_of.get(s.request_id)
-        if r is None:
-            r = rid_of[s.request_id] = len(ride)
-            ride.append(math.nan)
-        srid[k] = r
-        info[0, k] = trip.earliest_pickup
-        info[1, k] = trip.latest_pickup + TIME_EPS
-        info[2, k] = trip.max_ride_time + TIME_EPS
-    end = vehicle.end_constraint
-    _, out = order_search(
-        legs.free_time, legs.dist, legs.factors, legs.overhead, spos, is_pick, srid,
-        info[0], info[1], info[2],
-        np.array(ride, dtype=np.float64), end is not None, index[end.position] if end else -1,
-        end.latest_arrival if end else 0.0, params.capacity, params.boarding_time, params.c_dis_per_m,
-        params.c_vot_per_s, TIME_EPS, index[vehicle.position], vehicle.time, bound,
-    )  # fmt: skip
-    if out[0] == AMBIGUOUS:
-        return False
-    if out[0] < 0:
-        return None
-    return out[1 : 1 + out[0]].tolist()
 
 
 # -- bundle growth ---------------------------------------------------------------------
@@ -451,7 +404,17 @@ def grow_bundles(
         raise ValueError(f"grow_bundles: candidates {sorted(fixed_ids & by_id.keys())} are also fixed stops")
     cap = math.inf if max_bundles is None else max_bundles
     pool: BundlePool = {}
-    base = best_schedule(vehicle, fixed, (), trips, oracle, params, start_time=start_time, legs=legs)
+    fast = None
+    if legs is not None and vehicle is not None and legs.covers_vehicle(vehicle, fixed, candidates):
+        missing = {s.request_id for s in fixed if s.request_id not in trips}
+        missing |= {t.id for t in candidates if t.id not in trips}
+        if missing:
+            raise ValueError(f"best_schedule: trips lacks the TripSpec of {sorted(missing)}")
+        fast = VehicleSearch(vehicle, fixed, candidates, trips, oracle, params, legs, best_schedule)
+    if fast is not None:
+        base = fast.best(())
+    else:
+        base = best_schedule(vehicle, fixed, (), trips, oracle, params, start_time=start_time, legs=legs)
     if base is not None:
         pool[frozenset()] = base
     order = {rid: k for k, rid in enumerate(by_id)}
@@ -463,9 +426,10 @@ def grow_bundles(
         missing request into any feasible sub-bundle's schedule."""
         if len(fixed) + 2 * len(bundle) <= exact_max_stops:
             add = [by_id[r] for r in sorted(bundle, key=order.__getitem__)]
-            result = best_schedule(
-                vehicle, fixed, add, trips, oracle, params, start_time=start_time, legs=legs
-            )
+            if fast is not None:
+                result = fast.best(add)
+            else:
+                result = best_schedule(vehicle, fixed, add, trips, oracle, params, start_time=start_time)
         else:
             result = None
             for sub in subs:

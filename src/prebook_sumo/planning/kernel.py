@@ -27,7 +27,7 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
-from prebook_sumo.model import Position, Stop, VehicleState
+from prebook_sumo.model import Position, Stop, TripSpec, VehicleState
 
 MAX_STOPS = 62
 """Stop sets larger than this (a bit mask of int64) use the Python search."""
@@ -67,15 +67,18 @@ class BatchLegs:
         factors = np.asarray(oracle.factors.hourly, dtype=np.float64)  # type: ignore[attr-defined]
         return cls(index, free, dist, factors, float(oracle.leg_overhead))  # type: ignore[attr-defined]
 
-    def covers_vehicle(self, vehicle: VehicleState, stops: Sequence[Stop]) -> bool:
-        """Whether every position a search of ``vehicle`` over ``stops`` asks about has
-        an index (else the caller uses the Python search)."""
+    def covers_vehicle(
+        self, vehicle: VehicleState, stops: Sequence[Stop], trips: Sequence[TripSpec] = ()
+    ) -> bool:
+        """Whether every position a search of ``vehicle`` over ``stops`` and the stops of
+        ``trips`` asks about has an index (else the caller uses the Python search)."""
         index = self.index
         end = vehicle.end_constraint
         return (
             vehicle.position in index
             and (end is None or end.position in index)
             and all(s.position in index for s in stops)
+            and all(t.request.origin in index and t.request.destination in index for t in trips)
         )
 
 
@@ -264,3 +267,38 @@ def order_search(
         d += 1
         entering = True
     return best_cost, best_order
+
+
+@njit(cache=True)
+def order_search_sel(
+    sel: np.ndarray,
+    free: np.ndarray,
+    dist_m: np.ndarray,
+    fac: np.ndarray,
+    overhead: float,
+    spos: np.ndarray,
+    is_pick: np.ndarray,
+    srid: np.ndarray,
+    t_e: np.ndarray,
+    latest: np.ndarray,
+    max_ride: np.ndarray,
+    ride: np.ndarray,
+    has_end: bool,
+    end_pos: int,
+    end_latest: float,
+    capacity: int,
+    boarding: float,
+    c_dis: float,
+    c_vot: float,
+    eps: float,
+    vpos: int,
+    vtime: float,
+    bound: float,
+) -> tuple[float, np.ndarray]:
+    """:func:`order_search` over the stops ``sel`` (in that order) of a vehicle-wide
+    stop table: one table per vehicle and batch, one small index array per bundle."""
+    return order_search(
+        free, dist_m, fac, overhead, spos[sel], is_pick[sel], srid[sel], t_e[sel], latest[sel],
+        max_ride[sel], ride.copy(), has_end, end_pos, end_latest, capacity, boarding, c_dis, c_vot,
+        eps, vpos, vtime, bound,
+    )  # fmt: skip

@@ -51,7 +51,7 @@ from prebook_sumo.planning.online.repositioning import (
     RepositionMove,
     assign_repositioning,
 )
-from prebook_sumo.planning.schedule import Schedule, evaluate, relax_to_plan
+from prebook_sumo.planning.schedule import Schedule, relax_to_plan
 
 log = logging.getLogger(__name__)
 
@@ -154,9 +154,10 @@ def split_by_horizon(
     )
     end = None
     if tail:
-        ev = evaluate(vehicle, plan, trips, oracle, params, with_timings=True, relaxed=True)
         first = tail[0]
-        planned = ev.timings[cut].service_start if ev.feasible else trips[first.request_id].earliest_pickup
+        planned = _planned_start(vehicle, plan, cut, trips, oracle, params)
+        if planned is None:
+            planned = trips[first.request_id].earliest_pickup
         latest = (
             max(planned, trips[first.request_id].earliest_pickup)
             if first.kind is StopKind.PICKUP
@@ -182,6 +183,57 @@ class OperatorTimings:
     batch_seconds: list[float] = field(default_factory=list)
     columns: list[int] = field(default_factory=list)
     suboptimal: int = 0
+
+
+def _planned_start(
+    vehicle: VehicleState,
+    plan: Schedule,
+    k: int,
+    trips: Mapping[RequestId, TripSpec],
+    oracle: NetworkOracle,
+    params: ServiceParams,
+) -> float | None:
+    """``evaluate(vehicle, plan, relaxed=True, with_timings=True).timings[k].service_start``,
+    or ``None`` where that evaluation is infeasible, without timing the stops after ``k``.
+
+    A relaxed evaluation fails only on structure or capacity, which needs no travel
+    times; the timings up to ``k`` are computed with :func:`evaluate`'s operations. (An
+    offline plan runs to the end of the day: timing all of it for every vehicle at every
+    batch was a large share of a batch.)
+    """
+    load = len(vehicle.onboard)
+    if load > params.capacity:
+        return None
+    open_: set[RequestId] = {ob.request_id for ob in vehicle.onboard}
+    picked: set[RequestId] = set()
+    for stop in plan:
+        if stop.request_id not in trips:
+            return None
+        if stop.kind is StopKind.PICKUP:
+            if stop.request_id in open_ or stop.request_id in picked:
+                return None
+            picked.add(stop.request_id)
+            open_.add(stop.request_id)
+            load += 1
+            if load > params.capacity:
+                return None
+        else:
+            if stop.request_id not in open_:
+                return None
+            open_.discard(stop.request_id)
+            load -= 1
+    if open_:
+        return None
+    pos, t = vehicle.position, vehicle.time
+    start = t
+    for stop in plan[: k + 1]:
+        arrival = t + oracle.travel_time(pos, stop.position, t)
+        start = arrival
+        if stop.kind is StopKind.PICKUP:
+            start = max(arrival, trips[stop.request_id].earliest_pickup)
+        t = start + params.boarding_time
+        pos = stop.position
+    return start
 
 
 class Operator:

@@ -1,0 +1,134 @@
+"""The compiled search wired to the planners' types: stop tables and bundle selections.
+
+:mod:`prebook_sumo.planning.kernel` works on integer arrays; this module turns a vehicle,
+its stops and the batch's :class:`~prebook_sumo.planning.kernel.BatchLegs` into those
+arrays and the kernel's answer back into a schedule with its
+:func:`~prebook_sumo.planning.schedule.evaluate` result. Used by
+:mod:`prebook_sumo.planning.bundles` when it is given leg matrices.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Mapping, Sequence
+
+import numpy as np
+
+from prebook_sumo.model import RequestId, ServiceParams, Stop, StopKind, TripSpec, VehicleState
+from prebook_sumo.network.oracle import NetworkOracle
+from prebook_sumo.planning.kernel import AMBIGUOUS, MAX_STOPS, BatchLegs, order_search, order_search_sel
+from prebook_sumo.planning.schedule import TIME_EPS, Evaluation, Schedule, evaluate, stops_for
+
+Reference = Callable[
+    [VehicleState, Schedule, Sequence[TripSpec], Mapping[RequestId, TripSpec], NetworkOracle, ServiceParams],
+    "tuple[Schedule, Evaluation] | None",
+]
+"""``best_schedule(vehicle, fixed, add, trips, oracle, params)``: the reference search."""
+
+
+def _stop_table(
+    vehicle: VehicleState,
+    stops: Sequence[Stop],
+    trips: Mapping[RequestId, TripSpec],
+    params: ServiceParams,
+    legs: BatchLegs,
+) -> tuple[object, ...]:
+    """The kernel's arguments for ``vehicle`` and a table of ``stops`` (all but the stop
+    selection and the bound): positions and requests as integers, limits with
+    ``TIME_EPS`` as :class:`~prebook_sumo.planning.bundles._OrderSearch` holds them."""
+    index = legs.index
+    rid_of: dict[RequestId, int] = {ob.request_id: k for k, ob in enumerate(vehicle.onboard)}
+    ride = [ob.pickup_time for ob in vehicle.onboard]
+    n = len(stops)
+    spos = np.empty(n, dtype=np.int64)
+    is_pick = np.empty(n, dtype=np.bool_)
+    srid = np.empty(n, dtype=np.int64)
+    info = np.empty((3, n))
+    for k, s in enumerate(stops):
+        trip = trips[s.request_id]
+        spos[k] = index[s.position]
+        is_pick[k] = s.kind is StopKind.PICKUP
+        r = rid_of.get(s.request_id)
+        if r is None:
+            r = rid_of[s.request_id] = len(ride)
+            ride.append(math.nan)
+        srid[k] = r
+        info[0, k] = trip.earliest_pickup
+        info[1, k] = trip.latest_pickup + TIME_EPS
+        info[2, k] = trip.max_ride_time + TIME_EPS
+    end = vehicle.end_constraint
+    return (
+        legs.free_time, legs.dist, legs.factors, legs.overhead, spos, is_pick, srid,
+        info[0], info[1], info[2], np.array(ride, dtype=np.float64), end is not None,
+        index[end.position] if end else -1, end.latest_arrival if end else 0.0, params.capacity,
+        params.boarding_time, params.c_dis_per_m, params.c_vot_per_s, TIME_EPS,
+        index[vehicle.position], vehicle.time,
+    )  # fmt: skip
+
+
+def _order_of(out: np.ndarray) -> list[int] | bool | None:
+    if out[0] == AMBIGUOUS:
+        return False
+    if out[0] < 0:
+        return None
+    return out[1 : 1 + out[0]].tolist()
+
+
+def compiled_search(
+    vehicle: VehicleState,
+    stops: Sequence[Stop],
+    trips: Mapping[RequestId, TripSpec],
+    params: ServiceParams,
+    legs: BatchLegs,
+    bound: float,
+) -> list[int] | bool | None:
+    """``_OrderSearch(vehicle, stops, ...).run(bound)`` (see
+    :mod:`prebook_sumo.planning.bundles`) done by the compiled kernel: the best order
+    (stop indices), ``None`` if none beats ``bound``, or ``False`` if the reference must
+    decide (see :data:`~prebook_sumo.planning.kernel.ORDERED_STOPS`)."""
+    _, out = order_search(*_stop_table(vehicle, stops, trips, params, legs), bound)
+    return _order_of(out)
+
+
+class VehicleSearch:
+    """``best_schedule`` for one real vehicle and many bundles of its candidates, compiled:
+    the stop table (fixed stops, then each candidate's pick-up and drop-off) is built
+    once, a bundle only selects rows of it. Same results as ``best_schedule``
+    (``reference``, i.e. ``best_schedule`` itself, decides where the kernel cannot, see
+    :data:`~prebook_sumo.planning.kernel.AMBIGUOUS`)."""
+
+    def __init__(
+        self,
+        vehicle: VehicleState,
+        fixed: Schedule,
+        candidates: Sequence[TripSpec],
+        trips: Mapping[RequestId, TripSpec],
+        oracle: NetworkOracle,
+        params: ServiceParams,
+        legs: BatchLegs,
+        reference: Reference,
+    ) -> None:
+        self.reference = reference
+        self.vehicle, self.fixed, self.trips, self.oracle, self.params = vehicle, fixed, trips, oracle, params
+        self.stops = [*fixed, *(s for t in candidates for s in stops_for(t))]
+        self.slot = {t.id: len(fixed) + 2 * k for k, t in enumerate(candidates)}
+        self.args = _stop_table(vehicle, self.stops, trips, params, legs)
+        self.fixed_sel = list(range(len(fixed)))
+
+    def best(self, add: Sequence[TripSpec]) -> tuple[Schedule, Evaluation] | None:
+        sel = self.fixed_sel + [k for t in add for k in (self.slot[t.id], self.slot[t.id] + 1)]
+        if len(sel) > MAX_STOPS:
+            found: list[int] | bool | None = False
+        else:
+            _, out = order_search_sel(np.array(sel, dtype=np.int64), *self.args, math.inf)
+            found = _order_of(out)
+        if found is False:
+            v, f, t, o, p = self.vehicle, self.fixed, self.trips, self.oracle, self.params
+            return self.reference(v, f, add, t, o, p)
+        if found is None:
+            return None
+        schedule = tuple(self.stops[sel[k]] for k in found)
+        ev = evaluate(self.vehicle, schedule, self.trips, self.oracle, self.params)
+        if not ev.feasible:  # the search mirrors evaluate; a mismatch is a bug
+            raise AssertionError(f"best_schedule found an order evaluate rejects: {ev.reason}")
+        return schedule, ev
