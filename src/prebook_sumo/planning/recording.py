@@ -37,7 +37,7 @@ from prebook_sumo.model import (
 from prebook_sumo.network.oracle import TravelTimeFactors
 from prebook_sumo.planning.interfaces import OnlineProblem
 
-MAX_NEW = 8
+MAX_NEW = 6
 """New requests kept per recorded batch (the earliest), to keep the fixture small."""
 
 
@@ -84,11 +84,19 @@ class RecordedBatch:
 class BatchRecorder:
     """Collects reduced copies of a run's batches (see the module docstring)."""
 
-    def __init__(self, network: Any, params: ServiceParams, n_vehicles: int, max_batches: int = 60) -> None:
+    def __init__(
+        self,
+        network: Any,
+        params: ServiceParams,
+        n_vehicles: int,
+        max_batches: int = 60,
+        max_positions: int = 40,
+    ) -> None:
         self.network = network
         self.params = params
         self.n_vehicles = n_vehicles
         self.max_batches = max_batches
+        self.max_positions = max_positions
         self.batches: list[tuple[dict[str, Any], np.ndarray, np.ndarray]] = []
 
     def __call__(self, problem: OnlineProblem) -> None:
@@ -98,6 +106,8 @@ class BatchRecorder:
         if not sub.new and not any(sub.plans.values()):
             return  # nothing to decide: not worth a fixture slot
         positions = _positions(sub)
+        if len(positions) > self.max_positions:
+            return  # keeps the fixture small (the matrices grow with its square)
         free, dist = self.network.leg_matrices(positions)
         self.batches.append((_encode_problem(sub, positions), free, dist))
 
