@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import random
 
+import numpy as np
 import pytest
 
 from prebook_sumo.config import AlonsoMoraConfig
@@ -176,3 +177,31 @@ def test_planned_start_equals_relaxed_evaluation():
             n_feasible += ev.feasible
             n_infeasible += not ev.feasible
     assert n_feasible > 50 and n_infeasible > 50
+
+
+def test_set_layout_matches_the_interpreter():
+    """The kernel iterates its remaining-stop sets in the order this Python does: every
+    set the search can reach up to 12 stops, and random removal paths up to 40."""
+
+    def check(n, removed):
+        s = frozenset(range(n))
+        for j in removed:
+            s = s - {j}
+        assert list(s) == kernel.set_layout(n, np.array(removed, dtype=np.int64)).tolist(), (n, removed)
+
+    def walk(n, s, removed, seen):
+        key = tuple(s)
+        if key in seen:
+            return
+        seen.add(key)
+        check(n, removed)
+        for j in s:
+            walk(n, s - {j}, [*removed, j], seen)
+
+    for n in range(13):
+        walk(n, frozenset(range(n)), [], set())
+    rng = random.Random(1)
+    for _ in range(300):
+        n = rng.randint(13, 40)
+        removed = rng.sample(range(n), rng.randint(1, n))
+        check(n, removed)

@@ -16,7 +16,7 @@ import numpy as np
 
 from prebook_sumo.model import RequestId, ServiceParams, Stop, StopKind, TripSpec, VehicleState
 from prebook_sumo.network.oracle import NetworkOracle
-from prebook_sumo.planning.kernel import AMBIGUOUS, MAX_STOPS, BatchLegs, order_search, order_search_sel
+from prebook_sumo.planning.kernel import MAX_STOPS, BatchLegs, order_search, order_search_sel
 from prebook_sumo.planning.schedule import TIME_EPS, Evaluation, Schedule, evaluate, stops_for
 
 Reference = Callable[
@@ -66,9 +66,7 @@ def _stop_table(
     )  # fmt: skip
 
 
-def _order_of(out: np.ndarray) -> list[int] | bool | None:
-    if out[0] == AMBIGUOUS:
-        return False
+def _order_of(out: np.ndarray) -> list[int] | None:
     if out[0] < 0:
         return None
     return out[1 : 1 + out[0]].tolist()
@@ -81,11 +79,10 @@ def compiled_search(
     params: ServiceParams,
     legs: BatchLegs,
     bound: float,
-) -> list[int] | bool | None:
+) -> list[int] | None:
     """``_OrderSearch(vehicle, stops, ...).run(bound)`` (see
     :mod:`prebook_sumo.planning.bundles`) done by the compiled kernel: the best order
-    (stop indices), ``None`` if none beats ``bound``, or ``False`` if the reference must
-    decide (see :data:`~prebook_sumo.planning.kernel.ORDERED_STOPS`)."""
+    (stop indices), ``None`` if none beats ``bound``."""
     _, out = order_search(*_stop_table(vehicle, stops, trips, params, legs), bound)
     return _order_of(out)
 
@@ -94,8 +91,8 @@ class VehicleSearch:
     """``best_schedule`` for one real vehicle and many bundles of its candidates, compiled:
     the stop table (fixed stops, then each candidate's pick-up and drop-off) is built
     once, a bundle only selects rows of it. Same results as ``best_schedule``
-    (``reference``, i.e. ``best_schedule`` itself, decides where the kernel cannot, see
-    :data:`~prebook_sumo.planning.kernel.AMBIGUOUS`)."""
+    (``reference``, i.e. ``best_schedule`` itself, decides above
+    :data:`~prebook_sumo.planning.kernel.MAX_STOPS` stops)."""
 
     def __init__(
         self,
@@ -118,13 +115,10 @@ class VehicleSearch:
     def best(self, add: Sequence[TripSpec]) -> tuple[Schedule, Evaluation] | None:
         sel = self.fixed_sel + [k for t in add for k in (self.slot[t.id], self.slot[t.id] + 1)]
         if len(sel) > MAX_STOPS:
-            found: list[int] | bool | None = False
-        else:
-            _, out = order_search_sel(np.array(sel, dtype=np.int64), *self.args, math.inf)
-            found = _order_of(out)
-        if found is False:
             v, f, t, o, p = self.vehicle, self.fixed, self.trips, self.oracle, self.params
             return self.reference(v, f, add, t, o, p)
+        _, out = order_search_sel(np.array(sel, dtype=np.int64), *self.args, math.inf)
+        found = _order_of(out)
         if found is None:
             return None
         schedule = tuple(self.stops[sel[k]] for k in found)

@@ -32,14 +32,129 @@ from prebook_sumo.model import Position, Stop, TripSpec, VehicleState
 MAX_STOPS = 62
 """Stop sets larger than this (a bit mask of int64) use the Python search."""
 
-ORDERED_STOPS = 8
-"""Up to this many stops the reference visits its remaining-stop sets (frozensets of
-small ints) in ascending order, so its lower bound is summed in the kernel's order. For
-more stops CPython's set layout can reorder them, and a sum in another order may differ
-in the last bits: when a bound then lies within rounding of the incumbent, the kernel
-answers :data:`AMBIGUOUS` and the caller runs the reference search (exact either way)."""
+EMPTY, DUMMY = -1, -2
+TABLE = 256
+"""Slots of an emulated set table: enough for :data:`MAX_STOPS` small ints."""
 
-AMBIGUOUS = -2
+
+# -- CPython's set layout for small ints ------------------------------------------------
+# The reference sums its lower bound over `for j in remaining`, a frozenset of stop
+# indices built as frozenset(range(n)) and shrunk by `remaining - {j}`. Floating-point
+# sums depend on their order, and CPython iterates a set in table-slot order, which for
+# more than 8 stops is not ascending. To give bit-identical bounds the kernel keeps each
+# frame's set as CPython lays it out (Objects/setobject.c: hash(i) = i, linear probing of
+# 9 slots, perturbation shift 5, growth at 3/5 fill, set_difference copying sets of 8+
+# entries and rebuilding smaller ones); tests check it against the running interpreter.
+
+
+@njit(cache=True)
+def _insert_clean(table: np.ndarray, mask: int, key: int) -> None:
+    perturb = key
+    i = key & mask
+    while True:
+        if table[i] == EMPTY:
+            table[i] = key
+            return
+        if i + 9 <= mask:
+            for k in range(1, 10):
+                if table[i + k] == EMPTY:
+                    table[i + k] = key
+                    return
+        perturb >>= 5
+        i = (i * 5 + 1 + perturb) & mask
+
+
+@njit(cache=True)
+def _resize(table: np.ndarray, mask: int, minused: int) -> int:
+    """Rehash into the smallest power-of-two table larger than ``minused``; new mask."""
+    size = 8
+    while size <= minused:
+        size <<= 1
+    old = table[: mask + 1].copy()
+    table[:size] = EMPTY
+    for k in range(mask + 1):
+        if old[k] >= 0:
+            _insert_clean(table, size - 1, old[k])
+    return size - 1
+
+
+@njit(cache=True)
+def _add(table: np.ndarray, state: np.ndarray, key: int) -> None:
+    """``set_add_entry`` into a table without dummies; ``state`` = [mask, fill, used]."""
+    mask = state[0]
+    perturb = key
+    i = key & mask
+    while True:
+        probes = 9 if i + 9 <= mask else 0
+        for e in range(i, i + probes + 1):
+            if table[e] == EMPTY:
+                table[e] = key
+                state[1] += 1
+                state[2] += 1
+                if state[1] * 5 >= mask * 3:
+                    state[0] = _resize(table, mask, state[2] * 4)
+                    state[1] = state[2]
+                return
+        perturb >>= 5
+        i = (i * 5 + 1 + perturb) & mask
+
+
+@njit(cache=True)
+def _set_range(table: np.ndarray, state: np.ndarray, n: int) -> None:
+    """``frozenset(range(n))``."""
+    state[0], state[1], state[2] = 7, 0, 0
+    table[:8] = EMPTY
+    for key in range(n):
+        _add(table, state, key)
+
+
+@njit(cache=True)
+def _set_difference(
+    src: np.ndarray, s_state: np.ndarray, j: int, dst: np.ndarray, d_state: np.ndarray
+) -> None:
+    """``dst = src - {j}`` (``j`` in ``src``) with CPython's resulting layout."""
+    s_mask, s_fill, used = s_state[0], s_state[1], s_state[2]
+    if (used >> 2) > 1:  # set_copy_and_difference
+        d_mask = 7
+        if used * 5 >= d_mask * 3:
+            size = 8
+            while size <= used * 2:
+                size <<= 1
+            d_mask = size - 1
+        if d_mask == s_mask and s_fill == used:
+            dst[: d_mask + 1] = src[: d_mask + 1]
+        else:
+            dst[: d_mask + 1] = EMPTY
+            for k in range(s_mask + 1):
+                if src[k] >= 0:
+                    _insert_clean(dst, d_mask, src[k])
+        for k in range(d_mask + 1):
+            if dst[k] == j:
+                dst[k] = DUMMY
+                break
+        d_state[0], d_state[1], d_state[2] = d_mask, used, used - 1
+    else:
+        d_state[0], d_state[1], d_state[2] = 7, 0, 0
+        dst[:8] = EMPTY
+        for k in range(s_mask + 1):
+            key = src[k]
+            if key >= 0 and key != j:
+                _add(dst, d_state, key)
+
+
+@njit(cache=True)
+def set_layout(n: int, removed: np.ndarray) -> np.ndarray:
+    """Iteration order of ``frozenset(range(n))`` after ``- {j}`` for each ``j`` of
+    ``removed`` in turn (for the tests that pin the emulation to the interpreter)."""
+    tables = np.empty((2, TABLE), dtype=np.int64)
+    states = np.zeros((2, 3), dtype=np.int64)
+    _set_range(tables[0], states[0], n)
+    cur = 0
+    for j in removed:
+        _set_difference(tables[cur], states[cur], j, tables[1 - cur], states[1 - cur])
+        cur = 1 - cur
+    t = tables[cur][: states[cur][0] + 1]
+    return t[t >= 0]
 
 
 @dataclass(frozen=True)
@@ -115,8 +230,7 @@ def order_search(
     bound: float,
 ) -> tuple[float, np.ndarray]:
     """``_OrderSearch.run(bound)`` for a real vehicle: returns (best cost, [length,
-    order...]); length -1 if no order is cheaper than ``bound``, :data:`AMBIGUOUS` if
-    the reference must decide (see :data:`ORDERED_STOPS`). ``ride[r]``: pick-up time
+    order...]); length -1 if no order is cheaper than ``bound``. ``ride[r]``: pick-up time
     of request ``r`` if on board at the start, else NaN (changed in place and restored).
     ``latest`` / ``max_ride`` include ``eps``.
 
@@ -147,6 +261,9 @@ def order_search(
     f_rid = np.zeros(depth_max, dtype=np.int64)
     f_saved = np.zeros(depth_max)
     f_non = np.zeros(depth_max, dtype=np.int64)
+    f_tab = np.empty((depth_max, TABLE), dtype=np.int64)
+    f_state = np.zeros((depth_max, 3), dtype=np.int64)
+    _set_range(f_tab[0], f_state[0], n)
     k_arr = np.empty((depth_max, max(n, 1)))
     k_j = np.empty((depth_max, max(n, 1)), dtype=np.int64)
     order = np.empty(max(n, 1), dtype=np.int64)
@@ -185,8 +302,10 @@ def order_search(
             m = 0
             late_lb = late
             cut = False
-            for j in range(n):
-                if not (remaining >> j) & 1:
+            tab = f_tab[d]
+            for slot in range(f_state[d, 0] + 1):
+                j = tab[slot]
+                if j < 0:
                     continue
                 arr = t + _tt(free, fac, overhead, pos, spos[j], t)
                 if is_pick[j]:
@@ -208,10 +327,7 @@ def order_search(
                         m += 1
             if cut:
                 continue
-            lb = c_dis * dist + c_vot * late_lb
-            if n > ORDERED_STOPS and abs(lb - best_cost) <= 1e-11 * (abs(lb) + abs(best_cost)):
-                return best_cost, np.full(n + 1, AMBIGUOUS, dtype=np.int64)
-            if lb >= best_cost:
+            if c_dis * dist + c_vot * late_lb >= best_cost:
                 continue
             # insertion sort by (arrival, stop index), as Python sorts the (arr, j) tuples
             for a in range(1, m):
@@ -264,6 +380,7 @@ def order_search(
         f_dist[d + 1] = f_dist[d] + dist_m[f_pos[d], p]
         f_late[d + 1] = late
         f_rem[d + 1] = f_rem[d] & ~(np.int64(1) << i)
+        _set_difference(f_tab[d], f_state[d], i, f_tab[d + 1], f_state[d + 1])
         d += 1
         entering = True
     return best_cost, best_order
