@@ -37,7 +37,7 @@ def main() -> None:
     ap.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE")
     ap.add_argument("--output", type=Path, default=None, help="run folder (default: a temporary one)")
     ap.add_argument("--record", type=Path, default=None, help="dump every batch's inputs to this file")
-    ap.add_argument("--record-vehicles", type=int, default=3, help="vehicles kept per recorded batch")
+    ap.add_argument("--record-vehicles", type=int, default=2, help="vehicles kept per recorded batch")
     args = ap.parse_args()
     overrides = ["output.progress=false", *args.overrides]
     cfg = load_config(args.config, overrides)

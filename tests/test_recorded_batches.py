@@ -1,11 +1,11 @@
 """Batches recorded from a real Manhattan run: the compiled search builds the same ILP.
 
-``tests/data/manhattan_batches.npz`` holds reduced copies of online batches of the
-Manhattan base config (2 h from midnight, 25 % pre-booked, FBO + Alonso-Mora): the busiest
-vehicles of each batch with their passengers, plans, pinned pre-bookings and end
-constraints, a few new requests, and the travel times between all their positions. Made
-with ``python benchmarks/bench_day.py --hours 2 --record FILE`` (see
-:mod:`prebook_sumo.planning.recording`).
+``tests/data/manhattan_batches.npz`` holds reduced copies of the first 60 online batches
+of the Manhattan base config (from midnight, 25 % pre-booked, FBO + Alonso-Mora): the two
+busiest vehicles of each batch with their passengers, plans, pinned pre-bookings and end
+constraints, its first four new requests, and the travel times between all their
+positions. Made with ``python benchmarks/bench_day.py --hours 2 --record
+tests/data/manhattan_batches.npz`` (see :mod:`prebook_sumo.planning.recording`).
 """
 
 from __future__ import annotations
@@ -47,4 +47,4 @@ def test_recorded_batches_compiled_equals_python(recorded):
         want = ref.build(b.problem, b.oracle, params)
         assert got == want, b.problem.time
         n_columns += len(want[0].columns)
-    assert n_columns > 5 * len(batches)  # real choices, not only the current plans
+    assert n_columns > 3 * len(batches)  # real choices, not only the 2 current plans

@@ -37,7 +37,7 @@ from prebook_sumo.model import (
 from prebook_sumo.network.oracle import TravelTimeFactors
 from prebook_sumo.planning.interfaces import OnlineProblem
 
-MAX_NEW = 6
+MAX_NEW = 4
 """New requests kept per recorded batch (the earliest), to keep the fixture small."""
 
 
