@@ -90,8 +90,10 @@ def report(cfg: object, sim: CoSimulation, kpis: dict, setup: float, total: floa
         print(f"columns per batch: median {statistics.median(cols):.0f}, max {max(cols)}")
     sumo = sim.sumo_seconds
     print(f"wall / SUMO: {total / sumo:.2f}" if sumo > 0 else "wall / SUMO: n/a")
-    rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024**2  # kB on Linux
-    print(f"peak RSS: {rss:.2f} GiB")
+    usage = resource.getrusage(resource.RUSAGE_SELF)
+    print(f"peak RSS: {usage.ru_maxrss / 1024**2:.2f} GiB")  # ru_maxrss is in kB on Linux
+    # on a shared machine wall times swell with the load; the process's CPU time does not
+    print(f"CPU time (user + system, all threads): {usage.ru_utime + usage.ru_stime:.1f} s")
     print(f"served {kpis.get('served')}, rejected {kpis.get('rejected')}")
     sys.stdout.flush()
 
