@@ -5,8 +5,11 @@ the same depth-first search, with the same visiting order, the same pruning test
 same floating-point operations in the same order, so it finds the same order with the
 same cost bit for bit. What changes is the representation: positions are indices into
 the travel-time and distance matrices of one planning batch (:class:`BatchLegs`),
-requests are small integers, the set of remaining stops is a bit mask and the ride
-starts are an array (NaN: not on board).
+requests are small integers, the set of remaining stops is a bit mask plus a copy of
+the slot layout CPython gives the reference's frozenset (it fixes the order of a sum, see
+below), and the ride starts are an array (NaN: not on board). If a future CPython lays
+out sets differently, ``tests/test_kernel.py`` says so (it checks the emulation against
+the running interpreter).
 
 Travel times follow :class:`~prebook_sumo.network.oracle.SumoNetwork`'s rule: 0 between
 equal positions, else free-flow time times the factor of the departure hour plus the leg
