@@ -22,8 +22,9 @@ every batch.
 from __future__ import annotations
 
 import logging
+import time
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 
 from prebook_sumo.config import Config
 from prebook_sumo.model import (
@@ -50,7 +51,7 @@ from prebook_sumo.planning.online.repositioning import (
     RepositionMove,
     assign_repositioning,
 )
-from prebook_sumo.planning.schedule import Schedule, evaluate, relax_to_plan
+from prebook_sumo.planning.schedule import Schedule, relax_to_plan
 
 log = logging.getLogger(__name__)
 
@@ -153,9 +154,10 @@ def split_by_horizon(
     )
     end = None
     if tail:
-        ev = evaluate(vehicle, plan, trips, oracle, params, with_timings=True, relaxed=True)
         first = tail[0]
-        planned = ev.timings[cut].service_start if ev.feasible else trips[first.request_id].earliest_pickup
+        planned = _planned_start(vehicle, plan, cut, trips, oracle, params)
+        if planned is None:
+            planned = trips[first.request_id].earliest_pickup
         latest = (
             max(planned, trips[first.request_id].earliest_pickup)
             if first.kind is StopKind.PICKUP
@@ -165,8 +167,81 @@ def split_by_horizon(
     return HorizonSplit(visible, tail, pinned, end)
 
 
+@dataclass
+class OperatorTimings:
+    """Where the operator's wall time went (counters for ``benchmarks/bench_day.py``).
+
+    ``batch_seconds`` holds each online batch's whole time (horizon split and widening
+    included); ``build_seconds`` / ``solve_seconds`` sum the assigners' own split of it
+    (bundle building, ILP) from :class:`~prebook_sumo.planning.interfaces.BatchStats`.
+    """
+
+    offline_seconds: float = 0.0
+    reposition_seconds: float = 0.0
+    build_seconds: float = 0.0
+    solve_seconds: float = 0.0
+    batch_seconds: list[float] = field(default_factory=list)
+    columns: list[int] = field(default_factory=list)
+    suboptimal: int = 0
+
+
+def _planned_start(
+    vehicle: VehicleState,
+    plan: Schedule,
+    k: int,
+    trips: Mapping[RequestId, TripSpec],
+    oracle: NetworkOracle,
+    params: ServiceParams,
+) -> float | None:
+    """``evaluate(vehicle, plan, relaxed=True, with_timings=True).timings[k].service_start``,
+    or ``None`` where that evaluation is infeasible, without timing the stops after ``k``.
+
+    A relaxed evaluation fails only on structure or capacity, which needs no travel
+    times; the timings up to ``k`` are computed with :func:`evaluate`'s operations. (An
+    offline plan runs to the end of the day: timing all of it for every vehicle at every
+    batch was a large share of a batch.)
+    """
+    load = len(vehicle.onboard)
+    if load > params.capacity:
+        return None
+    open_: set[RequestId] = {ob.request_id for ob in vehicle.onboard}
+    picked: set[RequestId] = set()
+    for stop in plan:
+        if stop.request_id not in trips:
+            return None
+        if stop.kind is StopKind.PICKUP:
+            if stop.request_id in open_ or stop.request_id in picked:
+                return None
+            picked.add(stop.request_id)
+            open_.add(stop.request_id)
+            load += 1
+            if load > params.capacity:
+                return None
+        else:
+            if stop.request_id not in open_:
+                return None
+            open_.discard(stop.request_id)
+            load -= 1
+    if open_:
+        return None
+    pos, t = vehicle.position, vehicle.time
+    start = t
+    for stop in plan[: k + 1]:
+        arrival = t + oracle.travel_time(pos, stop.position, t)
+        start = arrival
+        if stop.kind is StopKind.PICKUP:
+            start = max(arrival, trips[stop.request_id].earliest_pickup)
+        t = start + params.boarding_time
+        pos = stop.position
+    return start
+
+
 class Operator:
-    """Answers requests and keeps every vehicle's plan (see module docstring)."""
+    """Answers requests and keeps every vehicle's plan (see module docstring).
+
+    ``record``: if set, called with every batch's :class:`OnlineProblem` before it is
+    solved (to dump real batches as test fixtures, see ``benchmarks/bench_day.py``).
+    """
 
     def __init__(self, config: Config, oracle: NetworkOracle, params: ServiceParams) -> None:
         self.config = config
@@ -175,6 +250,8 @@ class Operator:
         self.online = ONLINE[config.operator.online](config)
         self._prebooking_factory = PREBOOKING[config.operator.prebooking]
         self.trips: dict[RequestId, TripSpec] = {}
+        self.timings = OperatorTimings()
+        self.record: Callable[[OnlineProblem], None] | None = None
 
     def add_trips(self, trips: Sequence[TripSpec]) -> None:
         for trip in trips:
@@ -182,8 +259,10 @@ class Operator:
 
     def prebook(self, trips: Sequence[TripSpec], vehicles: Sequence[VehicleState]) -> OfflineResult:
         self.add_trips(trips)
+        t0 = time.perf_counter()
         planner = self._prebooking_factory(self.config)
         result = planner(trips, vehicles, self.oracle, self.params)
+        self.timings.offline_seconds += time.perf_counter() - t0
         log.info(
             "pre-booking: %d accepted, %d rejected in %.1f s",
             len(result.accepted),
@@ -201,6 +280,7 @@ class Operator:
     ) -> list[RepositionMove]:
         """Reactive repositioning of idle vehicles (nothing on board, no on-demand stop
         planned; a planned pre-booked pick-up next is allowed, see the eligibility rule)."""
+        t0 = time.perf_counter()
         candidates = []
         for v in vehicles:
             plan = plans[v.id]
@@ -211,7 +291,9 @@ class Operator:
                 first = plan[0]
                 nxt = (first.position, self.trips[first.request_id].earliest_pickup)
             candidates.append(RepositionCandidate(v, nxt))
-        return assign_repositioning(t, candidates, targets, self.oracle, t_repo=self.config.operator.t_repo)
+        moves = assign_repositioning(t, candidates, targets, self.oracle, t_repo=self.config.operator.t_repo)
+        self.timings.reposition_seconds += time.perf_counter() - t0
+        return moves
 
     def batch(
         self,
@@ -220,6 +302,7 @@ class Operator:
         plans: Mapping[VehicleId, Schedule],
         new: Sequence[RequestId],
     ) -> OnlineDecision:
+        t0 = time.perf_counter()
         op = self.config.operator
         trips = dict(self.trips)
         states: list[VehicleState] = []
@@ -242,9 +325,17 @@ class Operator:
             if split.pinned or late:
                 pinned[v.id] = split.pinned | late
         problem = OnlineProblem(t, tuple(states), visible, tuple(new), trips, pinned)
+        if self.record is not None:
+            self.record(problem)
         decision = self.online(problem, self.oracle, self.params)
         full = {vid: tuple(decision.plans[vid]) + tails[vid] for vid in visible}
         _check_decision(problem, decision, full)
+        st, tm = decision.stats, self.timings
+        tm.build_seconds += st.build_seconds
+        tm.solve_seconds += st.solve_seconds
+        tm.columns.append(st.n_bundles)
+        tm.suboptimal += not st.optimal
+        tm.batch_seconds.append(time.perf_counter() - t0)
         return replace(decision, plans=full)
 
 

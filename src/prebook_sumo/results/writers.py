@@ -19,6 +19,7 @@ import csv
 import json
 import logging
 import math
+import time
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -186,7 +187,8 @@ class RunFiles:
     """One run folder: the logs appended while the run goes on, the tables at the end.
 
     The two logs are line-buffered: every row reaches the OS when it is written, so a
-    killed process leaves them complete up to its last event.
+    killed process leaves them complete up to its last event. ``io_seconds`` counts the
+    time spent writing (for ``benchmarks/bench_day.py``).
     """
 
     def __init__(self, output_dir: Path, cfg: Config, params: ServiceParams) -> None:
@@ -199,6 +201,7 @@ class RunFiles:
         self._requests_fh = self._open_log(REQUEST_LOG, REQUEST_LOG_COLUMNS)
         self._stops = csv.writer(self._stops_fh)
         self._requests = csv.writer(self._requests_fh)
+        self.io_seconds = 0.0
 
     def _open_log(self, name: str, columns: Sequence[str]) -> IO[str]:
         fh = (self.dir / name).open("w", newline="", buffering=1)
@@ -206,10 +209,14 @@ class RunFiles:
         return fh
 
     def add_stop(self, s: StopEvent) -> None:
+        t0 = time.perf_counter()
         self._stops.writerow(stop_fields(s))
+        self.io_seconds += time.perf_counter() - t0
 
     def add_request_event(self, e: RequestEvent) -> None:
+        t0 = time.perf_counter()
         self._requests.writerow(request_log_fields(e))
+        self.io_seconds += time.perf_counter() - t0
 
     def close(self) -> None:
         """Close both logs (safe to call twice, and after a write failed)."""
@@ -233,6 +240,7 @@ class RunFiles:
         """Close the logs; write ``requests.csv``, ``vehicle_odometers.csv`` and
         ``kpis.json``; return the KPIs and the two tables. ``extra`` adds sections (live
         travel times, background demand) to the KPIs."""
+        t0 = time.perf_counter()
         self.close()
         requests = requests_frame(records, self.params)
         requests.to_csv(self.dir / "requests.csv", index=False)
@@ -247,6 +255,7 @@ class RunFiles:
         (self.dir / "kpis.json").write_text(
             json.dumps(kpis, indent=2, allow_nan=False, default=_json_default)
         )
+        self.io_seconds += time.perf_counter() - t0
         return kpis, requests, table
 
     def _kpis(
