@@ -241,6 +241,11 @@ class OutputConfig:
         "fleet map; lon/lat on geo-referenced nets) [s]; 0 = off",
         **_range(0, WEEK),
     )
+    table_format: Literal["csv", "parquet"] = _f(
+        "csv",
+        "parquet: also write requests.parquet and vehicle_stops.parquet (typed; lon/lat columns on "
+        "geo-referenced nets) next to the CSV files",
+    )
     progress: bool = _f(True, "show a progress bar over simulated time")
 
 

@@ -57,6 +57,11 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--no-audit", action="store_true", help="skip the audit of the outputs")
     run.add_argument("--strict", action="store_true", help="a broken promise fails the audit too")
     run.add_argument("--no-report", action="store_true", help="do not write report.html (plots and maps)")
+    run.add_argument(
+        "--format",
+        choices=("csv", "parquet"),
+        help="parquet: also write requests.parquet and vehicle_stops.parquet (output.table_format)",
+    )
     run.set_defaults(func=_cmd_run)
 
     audit = sub.add_parser("audit", help="check a run folder: constraints, promises, fleet km")
@@ -76,7 +81,8 @@ def _cmd_run(args: argparse.Namespace) -> int:
     from prebook_sumo.config import load_config
     from prebook_sumo.simulation.loop import run
 
-    cfg = load_config(args.config, args.overrides)
+    formats = [f"output.table_format={args.format}"] if args.format else []
+    cfg = load_config(args.config, [*args.overrides, *formats])
     out = args.output or cfg.output.dir
     try:
         result = run(

@@ -43,6 +43,7 @@ from prebook_sumo.planning.schedule import Schedule, evaluate, make_trip
 from prebook_sumo.results.emissions import emission_section
 from prebook_sumo.results.repositionings import REPOSITIONINGS_FILE, RepositionRow, write_repositionings
 from prebook_sumo.results.run_dir import config_inputs, run_folder
+from prebook_sumo.results.tables import write_parquet_tables
 from prebook_sumo.results.writers import RunFiles, StopReason, requests_frame, stops_frame
 from prebook_sumo.scenario import Scenario
 from prebook_sumo.simulation.commands import (
@@ -336,6 +337,8 @@ class CoSimulation:
         )
         if self.reposition_log:
             write_repositionings(self.output_dir / REPOSITIONINGS_FILE, self.reposition_log)
+        if self.cfg.output.table_format == "parquet":
+            write_parquet_tables(self.output_dir, self.cfg.network.net_file, requests, stops)
         self.result = RunResult(self.output_dir, kpis, requests, stops, self.stopped)
         return self.result
 
