@@ -546,14 +546,14 @@ CASES: list[Case] = [
         "run_config_lacks_service",
         "run folder",
         ["audit", "{d}/run"],
-        r"run is damaged: KeyError: 'service'",
+        r"config\.resolved\.yaml: lacks service\.max_wait",
         setup=_damage(_strip_service),
     ),
     Case(
         "run_tripinfo_broken",
         "run folder",
         ["audit", "{d}/run"],
-        r"run is damaged: ParseError",
+        r"tripinfo\.xml: not well-formed XML",
         setup=_damage(_write("tripinfo.xml", "<tripinfos><tripinfo id=")),
     ),
     Case(
@@ -577,7 +577,12 @@ CASES: list[Case] = [
         r"kpis\.json cannot be read",
         setup=_damage(_write("kpis.json", "[]")),
     ),
-    Case("report_not_a_study", "run folder", ["report", "{d}"], r"is not a study folder"),
+    Case(
+        "report_not_a_study",
+        "run folder",
+        ["report", "{d}"],
+        r"is neither a finished run folder .* nor a study folder",
+    ),
     Case(
         "study_duplicate_key",
         "config",
