@@ -1,0 +1,406 @@
+"""Peer baseline: the same scenario served by SUMO's pooling dispatcher ``drtOnline.py``.
+
+``prebook-sumo baseline --dispatcher drtOnline`` builds the scenario exactly as
+:class:`prebook_sumo.baseline.BaselineRun` does (same net, seed, requests, fleet size,
+seeded start positions, capacity, boarding time), runs SUMO's own
+``tools/drt/drtOnline.py`` (RTV graph + ILP on PuLP/CBC, unchanged, see
+:mod:`prebook_sumo.sumo.drt_online`) and turns what SUMO did into our outputs
+(``requests.csv``, ``vehicle_stops.csv``, ``vehicle_odometers.csv``, ``kpis.json``,
+``config.resolved.yaml``, ``tripinfo.xml``, ``edgedata.xml``, ``baseline.json``), so
+``prebook-sumo audit`` and ``prebook-sumo compare`` read the folder like any other.
+
+How our service rules map onto drtOnline (also written to ``baseline.json``):
+
+* **Max wait**: drtOnline ``--max-wait`` = ``service.max_wait``; its pick-up window is
+  ``[pickup_earliest, pickup_earliest + max_wait]``. drtOnline removes a customer it
+  cannot assign in time (``person.removeStages``; no vehicle can reach the pick-up in
+  the window, or still unassigned one dispatch period after the window): that customer
+  is *rejected*, ``answer_time`` = the removal. It never cancels an *assigned*
+  customer, so a taxi that runs late picks the customer up late: a broken promise of
+  drtOnline's, listed by the audit.
+* **Detour**: drtOnline has no bound on the ride itself, only a latest drop-off per
+  customer (``--drf``/``--drf-min`` relative to ``pickup_earliest``, or a person's
+  ``dropoff_latest``). Each customer gets ``dropoff_latest = t_e + max_wait + (1 +
+  max_detour) * direct_time + 2 * boarding_time``: the latest drop-off our rules allow
+  (picked up at the end of the window, riding the longest allowed time; drtOnline
+  counts both stops' service times in its times). A customer picked up early may then
+  ride longer than our detour limit: the audit lists it as a broken promise.
+* **Pre-booking** (``prebooking_mode``): drtOnline reads ``pickup_earliest`` only from a
+  reservation it already has, and SUMO creates the reservation when the person starts
+  its ride (SUMO 1.28 ignores the ride's ``reservationTime``). ``at_pickup`` (default):
+  a pre-booked person appears and books at ``t_e`` (``pickup_earliest = t_e``), as
+  with the greedy dispatchers. ``advance``: it appears at its booking time with
+  ``pickup_earliest = t_e``, so drtOnline plans for it in advance; but SUMO lets a
+  waiting person board as soon as a taxi stops for it and drtOnline does not hold the
+  taxi, so such customers can be picked up *before* ``t_e`` (the audit counts that as a
+  violation: a customer who is not there yet cannot board).
+* **Boarding**: taxi ``pickUpDuration`` = ``dropOffDuration`` = ``service.boarding_time``
+  per stop (drtOnline reads them from the fleet's vType); ``pickup_time`` = when SUMO
+  puts the customer in the taxi, ``dropoff_time`` = arrival at the drop-off stop.
+* **Capacity**: the vType's ``personCapacity`` = ``fleet.capacity`` (drtOnline reads it).
+* **Answers**: ``answer_time`` of a served customer = the first ``dispatchTaxi`` that
+  named it. **Plans** are not visible (``plan_time``/``planned_arrival`` empty,
+  ETA-error KPIs null).
+* **Dispatch period**: ``--sim-step`` = ``operator.delta_t`` (or ``--dispatch-period``),
+  whole seconds. ``--seed`` = ``simulation.seed`` (CBC's random seed). drtOnline's own
+  travel times come from SUMO's ``findRoute`` (its router, whole seconds), not from
+  our oracle.
+* **Not expressible**: a ride-time bound (above); background traffic (refused, as for
+  the greedy peers); drtOnline's ``--rtv-time``/``--ilp-time`` limits are wall-clock
+  seconds, so on a loaded machine a search can stop early and results can differ from
+  run to run (``baseline.json`` says whether every search was exact). Both limits, the
+  DARP solver and its cost weights can be set with ``--dispatch-params``.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import math
+import random
+import time
+from dataclasses import dataclass, field
+from importlib import metadata
+from pathlib import Path
+from typing import Any
+
+from prebook_sumo.config import Config
+from prebook_sumo.errors import ConfigError
+from prebook_sumo.model import RequestId, RequestKind, TripSpec, VehicleId
+from prebook_sumo.planning.schedule import make_trip
+from prebook_sumo.results.writers import RequestRecord, RunOutputs, StopRecord
+from prebook_sumo.simulation.loop import RunResult, build_network, initial_positions, load_requests
+from prebook_sumo.sumo.drt_online import (
+    DRT_ONLINE,
+    DrtCustomer,
+    DrtOnlineProcess,
+    DrtSetup,
+    DrtTaxi,
+    parse_drt_options,
+    require_pulp,
+)
+
+log = logging.getLogger(__name__)
+
+BASELINE_FILE = "baseline.json"
+PREBOOKING_MODES = ("at_pickup", "advance")
+ROUTING_ALGORITHMS = ("dijkstra", "astar", "CH", "CHWrapper")
+
+
+@dataclass
+class _OpenStop:
+    edge: str
+    offset: float
+    arrival: float
+    odometer: float
+    boarded: list[RequestId] = field(default_factory=list)
+    alighted: list[RequestId] = field(default_factory=list)
+
+
+class DrtOnlineRun:
+    """One run of drtOnline.py on the scenario of a config; then :meth:`run`."""
+
+    def __init__(
+        self,
+        cfg: Config,
+        output_dir: Path | None = None,
+        *,
+        dispatch_period: float | None = None,
+        dispatch_params: str = "",
+        routing_algorithm: str = "dijkstra",
+        prebooking_mode: str = "at_pickup",
+    ) -> None:
+        if cfg.background.file is not None:
+            raise ConfigError(
+                f"{cfg.source}: background.file is set, but the SUMO-dispatcher baseline does not take "
+                "background traffic; compare without background traffic (--set background.file=null)"
+            )
+        period = dispatch_period if dispatch_period is not None else cfg.operator.delta_t
+        if period < 1 or period != int(period):
+            raise ConfigError(
+                f"dispatch period {period:g} s: drtOnline's --sim-step takes whole seconds >= 1 "
+                "(set operator.delta_t or --dispatch-period)"
+            )
+        if routing_algorithm not in ROUTING_ALGORITHMS:
+            raise ConfigError(
+                f"--routing-algorithm {routing_algorithm!r} is unknown; "
+                f"choose one of {', '.join(ROUTING_ALGORITHMS)}"
+            )
+        if prebooking_mode not in PREBOOKING_MODES:
+            raise ConfigError(
+                f"--prebooking-mode {prebooking_mode!r} is unknown; choose one of {', '.join(PREBOOKING_MODES)}"
+            )
+        self.options = parse_drt_options(dispatch_params)
+        require_pulp()
+        self.cfg = cfg
+        self.dispatch_period = int(period)
+        self.dispatch_params = dispatch_params
+        self.routing_algorithm = routing_algorithm
+        self.prebooking_mode = prebooking_mode
+        self.output_dir = Path(output_dir or cfg.output.dir)
+        self.params = cfg.service_params
+        self.network = build_network(cfg)
+        # the same random sequence as CoSimulation: requests first, then start positions
+        rng = random.Random(cfg.simulation.seed)
+        requests = load_requests(cfg, self.network, rng)
+        self.trips: dict[RequestId, TripSpec] = {
+            r.id: make_trip(r, self.network, self.params) for r in requests
+        }
+        self.start_positions = initial_positions(self.network, cfg.fleet.size, rng)
+        self.vehicle_ids: list[VehicleId] = [f"v{k:03d}" for k in range(cfg.fleet.size)]
+
+    # -- scenario in drtOnline's terms ----------------------------------------------------
+    def customers(self) -> list[DrtCustomer]:
+        p, start = self.params, self.cfg.simulation.start
+        out = []
+        for rid, tr in self.trips.items():
+            r = tr.request
+            advance = self.prebooking_mode == "advance" and r.kind is RequestKind.PREBOOKED
+            out.append(
+                DrtCustomer(
+                    id=rid,
+                    depart=max(start, r.request_time) if advance else r.earliest_pickup,
+                    origin=r.origin.edge,
+                    origin_pos=r.origin.offset,
+                    destination=r.destination.edge,
+                    destination_pos=r.destination.offset,
+                    pickup_earliest=r.earliest_pickup,
+                    dropoff_latest=r.earliest_pickup
+                    + p.max_wait
+                    + (1 + p.max_detour) * tr.direct_time
+                    + 2 * p.boarding_time,
+                )
+            )
+        return out
+
+    def setup(self) -> DrtSetup:
+        cfg, sim = self.cfg, self.cfg.simulation
+        factors: tuple[tuple[float, float], ...] = ()
+        speed = 1.0
+        if cfg.network.calibrate_sumo:
+            speed = 1.0 / self.network.factors.at(sim.start)
+            if cfg.network.factors_file is not None:
+                hours = range(int(sim.start // 3600) + 1, int((sim.end + sim.drain) // 3600) + 1)
+                factors = tuple((h * 3600.0, 1.0 / self.network.factors.at(h * 3600.0)) for h in hours)
+        return DrtSetup(
+            capacity=cfg.fleet.capacity,
+            boarding_time=self.params.boarding_time,
+            max_wait=self.params.max_wait,
+            dispatch_period=self.dispatch_period,
+            begin=sim.start,
+            end_time=sim.end + sim.drain,
+            step_length=sim.step_length,
+            seed=sim.seed,
+            edgedata_period=cfg.output.edgedata_period,
+            routing_algorithm=self.routing_algorithm,
+            speed_factor=speed,
+            speed_factors=factors,
+            options=self.options,
+        )
+
+    # -- run ----------------------------------------------------------------------------
+    def run(self) -> RunResult:
+        wall0 = time.perf_counter()
+        outputs = RunOutputs(self.output_dir, self.cfg, self.params)
+        self._write_note()
+        taxis = [
+            DrtTaxi(v, p.edge, p.offset) for v, p in zip(self.vehicle_ids, self.start_positions, strict=True)
+        ]
+        process = DrtOnlineProcess(
+            self.cfg.network.net_file, self.output_dir, self.setup(), taxis, self.customers()
+        )
+        try:
+            result = process.run()
+        except BaseException:
+            outputs.close()
+            raise
+        replay = _Replay(self, outputs)
+        end = replay.read(result.events)
+        kpis = outputs.write(
+            records=replay.records,
+            odometers=end.get("odometers", {}),
+            wall_seconds=time.perf_counter() - wall0,
+            sumo_seconds=float(end.get("sumo_seconds", math.nan)),
+            operator_seconds=result.wall_seconds
+            - float(end.get("sumo_seconds", 0.0))
+            - float(end.get("observer_seconds", 0.0)),
+            batches=int(
+                (float(end.get("t", self.cfg.simulation.start)) - self.cfg.simulation.start)
+                // self.dispatch_period
+            ),
+            teleports=int(end.get("teleports", 0)),
+            repositionings=0,
+            push_errors=0,
+            interrupted=False,
+            network=self.network,
+        )
+        self._write_note(
+            exact_solution=result.exact,
+            drt_online_command=process.command(),
+            stops_outside_reported_stops=replay.synthesized_stops,
+            early_pickups=replay.early_pickups,
+            taxis_removed_by_sumo=replay.lost,
+        )
+        return RunResult(self.output_dir, kpis)
+
+    def _write_note(self, **extra: Any) -> None:
+        kinds = {k.value: sum(t.request.kind is k for t in self.trips.values()) for k in RequestKind}
+        note = {
+            "operator": f"sumo:{DRT_ONLINE}",
+            "dispatcher": DRT_ONLINE,
+            "dispatch_period_s": self.dispatch_period,
+            "dispatch_params": self.dispatch_params,
+            "routing_algorithm": self.routing_algorithm,
+            "prebooking_mode": self.prebooking_mode,
+            "sumo_version": _version("eclipse-sumo"),
+            "pulp_version": _version("pulp"),
+            "requests_by_kind": kinds,
+            "max_wait": "drtOnline --max-wait = service.max_wait; customers it cannot assign in time are "
+            "removed by drtOnline and count as rejected at that time; assigned customers are never "
+            "cancelled (a late pick-up is drtOnline's broken promise)",
+            "detour": "no ride-time bound in drtOnline: each customer's dropoff_latest = t_e + max_wait + "
+            "(1 + max_detour) * direct_time + 2 * boarding_time; rides longer than our limit are reported",
+            "prebooking": (
+                "pre-booked customers appear and book at t_e (pickup_earliest = t_e)"
+                if self.prebooking_mode == "at_pickup"
+                else "pre-booked customers appear at their booking time with pickup_earliest = t_e; SUMO "
+                "may board them as soon as a taxi stops for them, before t_e"
+            ),
+            "boarding": "taxi device pickUpDuration = dropOffDuration = service.boarding_time per stop",
+            "shim": "SUMO's 'idling' stops are hidden from drtOnline's vehicle.getStops (it cannot parse them)",
+            **extra,
+        }
+        self.output_dir.mkdir(parents=True, exist_ok=True)
+        (self.output_dir / BASELINE_FILE).write_text(json.dumps(note, indent=2))
+
+
+class _Replay:
+    """Turns the runner's event log into request records and the stop log."""
+
+    def __init__(self, run: DrtOnlineRun, outputs: RunOutputs) -> None:
+        self.outputs = outputs
+        self.records = {rid: RequestRecord.of(tr, run.params) for rid, tr in run.trips.items()}
+        self.onboard: dict[VehicleId, set[RequestId]] = {v: set() for v in run.vehicle_ids}
+        self.open: dict[VehicleId, _OpenStop] = {}
+        self.dispatched: dict[RequestId, float] = {}
+        self.lost: dict[VehicleId, float] = {}
+        self.synthesized_stops = 0
+        self.early_pickups = 0
+
+    def read(self, path: Path) -> dict[str, Any]:
+        end: dict[str, Any] = {}
+        t = 0.0
+        with path.open() as fh:
+            for line in fh:
+                ev = json.loads(line)
+                t = float(ev.get("t", t))
+                kind = ev["e"]
+                if kind == "end":
+                    end = ev
+                else:
+                    getattr(self, f"_on_{kind}")(ev, t)
+        for vid, stop in list(self.open.items()):  # services still in progress at the end
+            self._log(vid, stop, t)
+        return end
+
+    def _on_dispatch(self, ev: dict[str, Any], t: float) -> None:
+        for pid in ev["p"]:
+            self.dispatched.setdefault(pid, t)
+
+    def _on_reject(self, ev: dict[str, Any], t: float) -> None:
+        rec = self.records.get(ev["p"])
+        if rec is not None and rec.status == "pending":
+            rec.reject(t)
+
+    def _on_stop_start(self, ev: dict[str, Any], t: float) -> None:
+        vid = ev["v"]
+        if vid in self.open:  # SUMO aborted the previous stop silently
+            self._log(vid, self.open.pop(vid), t)
+        self.open[vid] = _OpenStop(ev["edge"], float(ev["pos"]), t, float(ev["odo"]))
+
+    def _on_stop_end(self, ev: dict[str, Any], t: float) -> None:
+        stop = self.open.pop(ev["v"], None)
+        if stop is not None:
+            self._log(ev["v"], stop, t)
+
+    def _stop(self, ev: dict[str, Any], t: float) -> _OpenStop:
+        vid = ev["v"]
+        if vid not in self.open:  # passengers changed outside a stop SUMO reported
+            log.warning("vehicle %s changed passengers outside a reported stop (t=%s)", vid, t)
+            self.synthesized_stops += 1
+            self.open[vid] = _OpenStop(ev["edge"], float(ev["pos"]), t, float(ev["odo"]))
+        return self.open[vid]
+
+    def _on_board(self, ev: dict[str, Any], t: float) -> None:
+        stop, pid = self._stop(ev, t), ev["p"]
+        rec = self.records.get(pid)
+        if rec is None:
+            return
+        if rec.status == "rejected":
+            raise RuntimeError(f"drtOnline removed customer {pid}, but SUMO picked it up at t={t}")
+        rec.accept(min(self.dispatched.get(pid, t), t))
+        rec.pick_up(ev["v"], arrival=stop.arrival, pickup_time=t)
+        self.early_pickups += t < rec.trip.request.earliest_pickup
+        stop.boarded.append(pid)
+        self.onboard[ev["v"]].add(pid)
+
+    def _on_alight(self, ev: dict[str, Any], t: float) -> None:
+        stop, pid = self._stop(ev, t), ev["p"]
+        rec = self.records.get(pid)
+        if rec is None:
+            return
+        rec.drop_off(dropoff_time=stop.arrival)
+        stop.alighted.append(pid)
+        self.onboard[ev["v"]].discard(pid)
+
+    def _on_lost(self, ev: dict[str, Any], t: float) -> None:
+        log.warning("t=%s: SUMO removed taxi %s; the fleet goes on without it", t, ev["v"])
+        self.lost[ev["v"]] = t
+        self.open.pop(ev["v"], None)
+
+    def _log(self, vid: VehicleId, stop: _OpenStop, t: float) -> None:
+        if not stop.boarded and not stop.alighted:
+            return  # an idle stop
+        kind = "+".join(k for k, ids in (("pickup", stop.boarded), ("dropoff", stop.alighted)) if ids)
+        self.outputs.add_stop(
+            StopRecord(
+                vehicle=vid,
+                edge=stop.edge,
+                offset=stop.offset,
+                arrival=stop.arrival,
+                departure=t,
+                kind=kind,
+                boarded=tuple(stop.boarded),
+                alighted=tuple(stop.alighted),
+                occupancy_after=len(self.onboard[vid]),
+                odometer=stop.odometer,
+                plan_time=math.nan,
+                planned_arrival=math.nan,
+            )
+        )
+
+
+def _version(dist: str) -> str:
+    try:
+        return metadata.version(dist)
+    except metadata.PackageNotFoundError:
+        return "unknown"
+
+
+def run_drt_online(
+    cfg: Config,
+    output_dir: Path | None = None,
+    *,
+    dispatch_period: float | None = None,
+    dispatch_params: str = "",
+    routing_algorithm: str = "dijkstra",
+    prebooking_mode: str = "at_pickup",
+) -> RunResult:
+    return DrtOnlineRun(
+        cfg,
+        output_dir,
+        dispatch_period=dispatch_period,
+        dispatch_params=dispatch_params,
+        routing_algorithm=routing_algorithm,
+        prebooking_mode=prebooking_mode,
+    ).run()
