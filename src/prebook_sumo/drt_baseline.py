@@ -128,7 +128,8 @@ class DrtOnlineRun:
             )
         if prebooking_mode not in PREBOOKING_MODES:
             raise ConfigError(
-                f"--prebooking-mode {prebooking_mode!r} is unknown; choose one of {', '.join(PREBOOKING_MODES)}"
+                f"--prebooking-mode {prebooking_mode!r} is unknown; "
+                f"choose one of {', '.join(PREBOOKING_MODES)}"
             )
         self.options = parse_drt_options(dispatch_params)
         require_pulp()
@@ -267,7 +268,8 @@ class DrtOnlineRun:
                 "may board them as soon as a taxi stops for them, before t_e"
             ),
             "boarding": "taxi device pickUpDuration = dropOffDuration = service.boarding_time per stop",
-            "shim": "SUMO's 'idling' stops are hidden from drtOnline's vehicle.getStops (it cannot parse them)",
+            "shim": "SUMO's 'idling' stops are hidden from drtOnline's vehicle.getStops "
+            "(drtOnline.py cannot parse them)",
             **extra,
         }
         self.output_dir.mkdir(parents=True, exist_ok=True)

@@ -101,7 +101,8 @@ def parse_drt_options(text: str) -> tuple[tuple[str, str], ...]:
         kind = DRT_OPTIONS.get(key)
         if not sep or kind is None:
             raise ConfigError(
-                f"--dispatch-params {item!r}: drtOnline takes KEY:VALUE with KEY one of {', '.join(DRT_OPTIONS)}"
+                f"--dispatch-params {item!r}: drtOnline takes KEY:VALUE with KEY one of "
+                f"{', '.join(DRT_OPTIONS)}"
             )
         if isinstance(kind, tuple):
             if value not in kind:
