@@ -51,6 +51,7 @@ from pathlib import Path
 from typing import Any
 
 from prebook_sumo.config import Config
+from prebook_sumo.drt_baseline import DRT_ONLINE, run_drt_online  # drtOnline peer (own module)
 from prebook_sumo.errors import ConfigError
 from prebook_sumo.model import RequestId, RequestKind, TripSpec, VehicleId
 from prebook_sumo.planning.schedule import make_trip
@@ -457,7 +458,25 @@ def run_baseline(
     dispatch_period: float | None = None,
     dispatch_params: str = "",
     routing_algorithm: str = "dijkstra",
+    prebooking_mode: str = "at_pickup",
 ) -> RunResult:
+    # --- drtOnline peer: SUMO's tools/drt/drtOnline.py in its own subprocess (drt_baseline.py)
+    if dispatcher == DRT_ONLINE:
+        return run_drt_online(
+            cfg,
+            output_dir,
+            dispatch_period=dispatch_period,
+            dispatch_params=dispatch_params,
+            routing_algorithm=routing_algorithm,
+            prebooking_mode=prebooking_mode,
+            progress=cfg.output.progress if progress is None else progress,
+        )
+    if prebooking_mode != "at_pickup":
+        raise ConfigError(
+            f"--prebooking-mode {prebooking_mode}: SUMO's taxi dispatchers take pre-booked customers "
+            "only at their earliest pick-up (at_pickup); 'advance' is for --dispatcher drtOnline"
+        )
+    # --- end drtOnline peer
     return BaselineRun(
         cfg,
         dispatcher,

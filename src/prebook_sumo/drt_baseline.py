@@ -72,6 +72,7 @@ from prebook_sumo.results.writers import RequestRecord, RunOutputs, StopRecord
 from prebook_sumo.simulation.loop import RunResult, build_network, initial_positions, load_requests
 from prebook_sumo.sumo.drt_online import (
     DRT_ONLINE,
+    EVENTS_FILE,
     DrtCustomer,
     DrtOnlineProcess,
     DrtSetup,
@@ -200,7 +201,9 @@ class DrtOnlineRun:
         )
 
     # -- run ----------------------------------------------------------------------------
-    def run(self) -> RunResult:
+    def run(self, *, progress: bool = False) -> RunResult:
+        """Run drtOnline.py and write the outputs. Ctrl-C stops it; the outputs of the
+        part simulated so far are written and KeyboardInterrupt is raised again."""
         wall0 = time.perf_counter()
         outputs = RunOutputs(self.output_dir, self.cfg, self.params)
         self._write_note()
@@ -210,38 +213,42 @@ class DrtOnlineRun:
         process = DrtOnlineProcess(
             self.cfg.network.net_file, self.output_dir, self.setup(), taxis, self.customers()
         )
+        interrupted = False
+        result = None
         try:
-            result = process.run()
+            result = process.run(progress=progress)
+        except KeyboardInterrupt:
+            interrupted = True
+            log.warning("interrupted: writing partial outputs")
         except BaseException:
             outputs.close()
             raise
         replay = _Replay(self, outputs)
-        end = replay.read(result.events)
+        end = replay.read(result.events if result else self.output_dir / EVENTS_FILE)
+        sumo_s = float(end.get("sumo_seconds", math.nan))
+        drt_wall = result.wall_seconds if result else math.nan
         kpis = outputs.write(
             records=replay.records,
-            odometers=end.get("odometers", {}),
+            odometers=end.get("odometers", replay.odometers),
             wall_seconds=time.perf_counter() - wall0,
-            sumo_seconds=float(end.get("sumo_seconds", math.nan)),
-            operator_seconds=result.wall_seconds
-            - float(end.get("sumo_seconds", 0.0))
-            - float(end.get("observer_seconds", 0.0)),
-            batches=int(
-                (float(end.get("t", self.cfg.simulation.start)) - self.cfg.simulation.start)
-                // self.dispatch_period
-            ),
+            sumo_seconds=sumo_s,
+            operator_seconds=drt_wall - sumo_s - float(end.get("observer_seconds", 0.0)),
+            batches=int((replay.last_time - self.cfg.simulation.start) // self.dispatch_period),
             teleports=int(end.get("teleports", 0)),
             repositionings=0,
             push_errors=0,
-            interrupted=False,
+            interrupted=interrupted,
             network=self.network,
         )
         self._write_note(
-            exact_solution=result.exact,
+            exact_solution=result.exact if result else None,
             drt_online_command=process.command(),
             stops_outside_reported_stops=replay.synthesized_stops,
             early_pickups=replay.early_pickups,
             taxis_removed_by_sumo=replay.lost,
         )
+        if interrupted:
+            raise KeyboardInterrupt
         return RunResult(self.output_dir, kpis)
 
     def _write_note(self, **extra: Any) -> None:
@@ -288,19 +295,26 @@ class _Replay:
         self.lost: dict[VehicleId, float] = {}
         self.synthesized_stops = 0
         self.early_pickups = 0
+        self.odometers: dict[VehicleId, float] = {}  # last reading seen (used if the log has no end)
+        self.last_time = run.cfg.simulation.start
 
     def read(self, path: Path) -> dict[str, Any]:
         end: dict[str, Any] = {}
-        t = 0.0
+        t = self.last_time
         with path.open() as fh:
             for line in fh:
+                if not line.endswith("\n"):
+                    break  # a line cut off by an interruption
                 ev = json.loads(line)
                 t = float(ev.get("t", t))
                 kind = ev["e"]
+                if "odo" in ev:
+                    self.odometers[ev["v"]] = float(ev["odo"])
                 if kind == "end":
                     end = ev
                 else:
                     getattr(self, f"_on_{kind}")(ev, t)
+        self.last_time = t
         for vid, stop in list(self.open.items()):  # services still in progress at the end
             self._log(vid, stop, t)
         return end
@@ -397,6 +411,7 @@ def run_drt_online(
     dispatch_params: str = "",
     routing_algorithm: str = "dijkstra",
     prebooking_mode: str = "at_pickup",
+    progress: bool = False,
 ) -> RunResult:
     return DrtOnlineRun(
         cfg,
@@ -405,4 +420,4 @@ def run_drt_online(
         dispatch_params=dispatch_params,
         routing_algorithm=routing_algorithm,
         prebooking_mode=prebooking_mode,
-    ).run()
+    ).run(progress=progress)

@@ -8,6 +8,8 @@ Examples::
     prebook-sumo baseline --dispatcher greedyShared --output output/sumo_greedyShared
     prebook-sumo baseline configs/demo.yaml --dispatcher routeExtension \\
         --set demand.prebooking_share=0.25 --quiet
+    prebook-sumo baseline --dispatcher drtOnline --set simulation.end=1800 \\
+        --dispatch-params rtv-time:10,ilp-time:10
     prebook-sumo compare output/demo output/sumo_* --output output/compare
 """
 
@@ -19,19 +21,23 @@ from pathlib import Path
 
 from prebook_sumo.errors import PrebookSumoError
 
-DISPATCHERS = ("greedy", "greedyClosest", "greedyShared", "routeExtension")  # = sumo.taxi.DISPATCHERS
+# sumo.taxi.DISPATCHERS + SUMO's pooling dispatcher tools/drt/drtOnline.py (drt_baseline.py)
+DISPATCHERS = ("greedy", "greedyClosest", "greedyShared", "routeExtension", "drtOnline")
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     """Add ``baseline`` and ``compare`` to the main CLI's subparsers."""
     b = subparsers.add_parser(
         "baseline",
-        help="run the same scenario with one of SUMO's built-in taxi dispatchers",
+        help="run the same scenario with one of SUMO's taxi dispatchers or its drtOnline.py",
         description="Run the scenario of CONFIG (net, requests, fleet, start positions, capacity, "
         "boarding time, max wait, seed) with SUMO's taxi device and dispatcher instead of our operator, "
         "write the same outputs (+ baseline.json) and audit them. SUMO has no pre-booking: pre-booked "
         "customers book at their earliest pick-up time. Customers not picked up by t_e + max wait are "
-        "removed from SUMO and count as rejected.",
+        "removed from SUMO and count as rejected. --dispatcher drtOnline runs SUMO's pooling dispatcher "
+        "tools/drt/drtOnline.py (RTV + ILP on PuLP: pip install 'prebook-sumo[drt]') with our max wait, "
+        "a latest drop-off from our detour limit, capacity and boarding time; customers it removes count "
+        "as rejected.",
     )
     b.add_argument("config", nargs="?", type=Path, help="scenario YAML (default: configs/demo.yaml)")
     b.add_argument("--dispatcher", required=True, choices=DISPATCHERS, help="SUMO's dispatch algorithm")
@@ -56,7 +62,16 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "--dispatch-params",
         default="",
         metavar="K:V[,K:V]",
-        help="SUMO --device.taxi.dispatch-algorithm.params, e.g. absLossThreshold:300 for greedyShared",
+        help="SUMO --device.taxi.dispatch-algorithm.params, e.g. absLossThreshold:300 for greedyShared; "
+        "for drtOnline its options rtv-time, ilp-time, darp-solver, c-ko, cost-per-trip, max-processing, "
+        "routing-mode, e.g. rtv-time:10,ilp-time:10",
+    )
+    b.add_argument(
+        "--prebooking-mode",
+        default="at_pickup",
+        choices=("at_pickup", "advance"),
+        help="drtOnline only: pre-booked customers book at their earliest pick-up (at_pickup, default) or "
+        "at their booking time with pickup_earliest (advance; SUMO may then board them early)",
     )
     b.add_argument(
         "--routing-algorithm",
@@ -100,6 +115,7 @@ def cmd_baseline(args: argparse.Namespace) -> int:
             dispatch_period=args.dispatch_period,
             dispatch_params=args.dispatch_params,
             routing_algorithm=args.routing_algorithm,
+            prebooking_mode=args.prebooking_mode,
         )
     except KeyboardInterrupt:
         print(f"interrupted: partial outputs in {out}", file=sys.stderr)

@@ -18,6 +18,7 @@ import importlib.util
 import json
 import logging
 import os
+import signal
 import subprocess
 import sys
 import time
@@ -38,6 +39,7 @@ CUSTOMER_VTYPE = "taxi_customer"
 DECEL = 4.5  # same as the fleet vType of our co-simulation
 EVENTS_FILE = "drt_events.jsonl"
 LOG_FILE = "drt_online.log"
+STOP_TIMEOUT = 30.0  # s to let drtOnline's SUMO close its outputs after Ctrl-C
 # drtOnline options a user may set through --dispatch-params KEY:VALUE[,KEY:VALUE]
 # (the others are set from the scenario); value check per key
 DRT_OPTIONS: dict[str, tuple[str, ...] | type] = {
@@ -193,23 +195,30 @@ class DrtOnlineProcess:
         env["LIBSUMO_AS_TRACI"] = "1"
         return env
 
-    def run(self) -> DrtOnlineResult:
+    def run(self, *, progress: bool = False) -> DrtOnlineResult:
+        """Run drtOnline.py to its end. On Ctrl-C the subprocess is stopped and
+        KeyboardInterrupt raised; the event log so far stays readable."""
         require_pulp()
         script = drt_online_script()
         self.write_inputs(script)
         cmd = self.command()
         log_path = self.output_dir / LOG_FILE
+        events = self.output_dir / EVENTS_FILE
         log.info("running SUMO's drtOnline.py: %s", " ".join(cmd))
         t0 = time.perf_counter()
         with log_path.open("w") as fh:
-            proc = subprocess.run(
-                cmd,
-                cwd=self.output_dir,
-                env=self.environment(),
-                stdout=fh,
-                stderr=subprocess.STDOUT,
-                check=False,
-            )
+            proc = subprocess.Popen(cmd, cwd=self.output_dir, env=self.environment(), stdout=fh, stderr=fh)
+            try:
+                self._wait(proc, events, progress)
+            except BaseException:
+                # drtOnline's runner closes SUMO on SIGINT (its outputs stay complete)
+                proc.send_signal(signal.SIGINT)
+                try:
+                    proc.wait(timeout=STOP_TIMEOUT)
+                except subprocess.TimeoutExpired:
+                    proc.kill()
+                    proc.wait()
+                raise
         wall = time.perf_counter() - t0
         text = log_path.read_text(errors="replace")
         if proc.returncode != 0:
@@ -218,7 +227,24 @@ class DrtOnlineProcess:
                 f"drtOnline.py failed (exit code {proc.returncode}; log {log_path}): {tail}"
             )
         exact = True if "Exact solution found" in text else False if "Approximate solution" in text else None
-        return DrtOnlineResult(self.output_dir / EVENTS_FILE, log_path, wall, exact)
+        return DrtOnlineResult(events, log_path, wall, exact)
+
+    def _wait(self, proc: subprocess.Popen[bytes], events: Path, progress: bool) -> None:
+        """Wait for the subprocess; with ``progress``, a bar over simulated time read from
+        the event log's time stamps."""
+        if not progress:
+            proc.wait()
+            return
+        from tqdm import tqdm
+
+        s = self.setup
+        with tqdm(total=s.end_time - s.begin, unit="sim s", mininterval=1.0) as bar:
+            while proc.poll() is None:
+                time.sleep(1.0)
+                t = _last_time(events)
+                if t is not None:
+                    bar.n = min(max(t - s.begin, 0.0), bar.total)
+                    bar.refresh()
 
     # -- files -------------------------------------------------------------------------
     def write_inputs(self, script: Path) -> Path:
@@ -310,3 +336,20 @@ class DrtOnlineProcess:
                 )
             fh.write("</routes>\n")
         return path
+
+
+def _last_time(events: Path) -> float | None:
+    """Time stamp of the last complete line of the event log (read from its tail)."""
+    try:
+        with events.open("rb") as fh:
+            fh.seek(0, os.SEEK_END)
+            fh.seek(max(0, fh.tell() - 4096))
+            lines = fh.read().splitlines()
+    except OSError:
+        return None
+    for line in reversed(lines[1:] or lines):
+        try:
+            return float(json.loads(line)["t"])
+        except (ValueError, KeyError):
+            continue
+    return None

@@ -169,9 +169,15 @@ def main(argv: list[str]) -> int:
     sys.path.insert(0, str(script.parent))  # drtOnline imports darpSolvers from its folder
     with events.open("w", buffering=1) as out:
         obs = Observer(out, observe["fleet"], [tuple(x) for x in observe.get("speed_factors", [])])
+        close = traci.close
         install(obs, float(observe["step_length"]))
         sys.argv = [str(script), *args]
-        runpy.run_path(str(script), run_name="__main__")
+        try:
+            runpy.run_path(str(script), run_name="__main__")
+        except KeyboardInterrupt:  # stopped by the caller: close SUMO so its outputs are complete
+            obs.finish()
+            close()
+            return 130
     return 0
 
 
