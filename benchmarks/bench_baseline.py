@@ -3,6 +3,10 @@
     python benchmarks/bench_baseline.py [--repeats 3] [--shares 0 0.25] [--output output/bench_baseline]
         [--config CONFIG] [--routing-algorithm CH] [--set key=value ...]
 
+drtOnline (SUMO's tools/drt/drtOnline.py, needs PuLP) routes through TraCI, which cannot
+use CH: on Manhattan it is far slower than the others, so its rows there were measured on a
+15-minute window (``--set simulation.end=26100``).
+
 The Manhattan morning-peak table of the README/issue notes:
 
     python benchmarks/bench_baseline.py --config configs/manhattan_base.yaml --repeats 1 \
@@ -31,7 +35,7 @@ import pandas as pd
 
 from prebook_sumo.results.compare import to_markdown, write_comparison
 
-DISPATCHERS = ("greedy", "greedyClosest", "greedyShared", "routeExtension")
+DISPATCHERS = ("greedy", "greedyClosest", "greedyShared", "routeExtension", "drtOnline")
 
 
 def _run(cmd: list[str]) -> tuple[int, float]:
@@ -47,6 +51,9 @@ def main() -> int:
     ap.add_argument("--output", type=Path, default=Path("output/bench_baseline"))
     ap.add_argument("--config", type=Path, default=None)
     ap.add_argument("--skip-ours", action="store_true", help="only SUMO's dispatchers")
+    ap.add_argument(
+        "--dispatchers", nargs="+", default=list(DISPATCHERS), choices=DISPATCHERS, help="SUMO peers to run"
+    )
     ap.add_argument("--routing-algorithm", default="dijkstra", help="SUMO's router for the dispatchers")
     ap.add_argument(
         "--set", dest="overrides", action="append", default=[], help="config override for all runs"
@@ -65,7 +72,7 @@ def main() -> int:
         ]
         cfg = [str(a.config)] if a.config else []
         variants = {} if a.skip_ours else {"ours": [*exe, "run", *cfg, *sets]}
-        for d in DISPATCHERS:
+        for d in a.dispatchers:
             variants[f"sumo_{d}"] = [
                 *exe, "baseline", *cfg, "--dispatcher", d, "--routing-algorithm", a.routing_algorithm, *sets,
             ]  # fmt: skip

@@ -200,3 +200,13 @@ def test_cli_baseline_drt_online(tmp_path: Path, capsys):
     assert args.func(args) == 0
     out = capsys.readouterr().out
     assert "SUMO drtOnline: served" in out and "PASSED" in out
+
+
+def test_same_seed_gives_the_same_run(run_dir: Path, tmp_path: Path):
+    """Determinism: a second run of the same config gives identical tables (CBC is seeded;
+    drtOnline's wall-clock search limits do not bind on the demo)."""
+    run_baseline(load_config(DEMO_CONFIG, SHORT), "drtOnline", tmp_path, progress=False)
+    note = json.loads((tmp_path / "baseline.json").read_text())
+    assert note["exact_solution"] is True
+    for name in ("requests.csv", "vehicle_stops.csv", "vehicle_odometers.csv"):
+        assert (tmp_path / name).read_text() == (run_dir / name).read_text(), name
