@@ -59,16 +59,16 @@ import logging
 import math
 import random
 import time
-from dataclasses import dataclass, field
 from importlib import metadata
 from pathlib import Path
 from typing import Any
 
 from prebook_sumo.config import Config
+from prebook_sumo.drt_replay import DrtReplay
 from prebook_sumo.errors import ConfigError
 from prebook_sumo.model import RequestId, RequestKind, TripSpec, VehicleId
 from prebook_sumo.planning.schedule import make_trip
-from prebook_sumo.results.writers import RequestRecord, RunOutputs, StopRecord
+from prebook_sumo.results.writers import RunOutputs
 from prebook_sumo.simulation.loop import RunResult, build_network, initial_positions, load_requests
 from prebook_sumo.sumo.drt_online import (
     DRT_ONLINE,
@@ -86,16 +86,6 @@ log = logging.getLogger(__name__)
 BASELINE_FILE = "baseline.json"
 PREBOOKING_MODES = ("at_pickup", "advance")
 ROUTING_ALGORITHMS = ("dijkstra", "astar", "CH", "CHWrapper")
-
-
-@dataclass
-class _OpenStop:
-    edge: str
-    offset: float
-    arrival: float
-    odometer: float
-    boarded: list[RequestId] = field(default_factory=list)
-    alighted: list[RequestId] = field(default_factory=list)
 
 
 class DrtOnlineRun:
@@ -223,7 +213,7 @@ class DrtOnlineRun:
         except BaseException:
             outputs.close()
             raise
-        replay = _Replay(self, outputs)
+        replay = DrtReplay(self.trips, self.params, self.vehicle_ids, self.cfg.simulation.start, outputs)
         end = replay.read(result.events if result else self.output_dir / EVENTS_FILE)
         sumo_s = float(end.get("sumo_seconds", math.nan))
         drt_wall = result.wall_seconds if result else math.nan
@@ -281,119 +271,6 @@ class DrtOnlineRun:
         }
         self.output_dir.mkdir(parents=True, exist_ok=True)
         (self.output_dir / BASELINE_FILE).write_text(json.dumps(note, indent=2))
-
-
-class _Replay:
-    """Turns the runner's event log into request records and the stop log."""
-
-    def __init__(self, run: DrtOnlineRun, outputs: RunOutputs) -> None:
-        self.outputs = outputs
-        self.records = {rid: RequestRecord.of(tr, run.params) for rid, tr in run.trips.items()}
-        self.onboard: dict[VehicleId, set[RequestId]] = {v: set() for v in run.vehicle_ids}
-        self.open: dict[VehicleId, _OpenStop] = {}
-        self.dispatched: dict[RequestId, float] = {}
-        self.lost: dict[VehicleId, float] = {}
-        self.synthesized_stops = 0
-        self.early_pickups = 0
-        self.odometers: dict[VehicleId, float] = {}  # last reading seen (used if the log has no end)
-        self.last_time = run.cfg.simulation.start
-
-    def read(self, path: Path) -> dict[str, Any]:
-        end: dict[str, Any] = {}
-        t = self.last_time
-        with path.open() as fh:
-            for line in fh:
-                if not line.endswith("\n"):
-                    break  # a line cut off by an interruption
-                ev = json.loads(line)
-                t = float(ev.get("t", t))
-                kind = ev["e"]
-                if "odo" in ev:
-                    self.odometers[ev["v"]] = float(ev["odo"])
-                if kind == "end":
-                    end = ev
-                else:
-                    getattr(self, f"_on_{kind}")(ev, t)
-        self.last_time = t
-        for vid, stop in list(self.open.items()):  # services still in progress at the end
-            self._log(vid, stop, t)
-        return end
-
-    def _on_dispatch(self, ev: dict[str, Any], t: float) -> None:
-        for pid in ev["p"]:
-            self.dispatched.setdefault(pid, t)
-
-    def _on_reject(self, ev: dict[str, Any], t: float) -> None:
-        rec = self.records.get(ev["p"])
-        if rec is not None and rec.status == "pending":
-            rec.reject(t)
-
-    def _on_stop_start(self, ev: dict[str, Any], t: float) -> None:
-        vid = ev["v"]
-        if vid in self.open:  # SUMO aborted the previous stop silently
-            self._log(vid, self.open.pop(vid), t)
-        self.open[vid] = _OpenStop(ev["edge"], float(ev["pos"]), t, float(ev["odo"]))
-
-    def _on_stop_end(self, ev: dict[str, Any], t: float) -> None:
-        stop = self.open.pop(ev["v"], None)
-        if stop is not None:
-            self._log(ev["v"], stop, t)
-
-    def _stop(self, ev: dict[str, Any], t: float) -> _OpenStop:
-        vid = ev["v"]
-        if vid not in self.open:  # passengers changed outside a stop SUMO reported
-            log.warning("vehicle %s changed passengers outside a reported stop (t=%s)", vid, t)
-            self.synthesized_stops += 1
-            self.open[vid] = _OpenStop(ev["edge"], float(ev["pos"]), t, float(ev["odo"]))
-        return self.open[vid]
-
-    def _on_board(self, ev: dict[str, Any], t: float) -> None:
-        stop, pid = self._stop(ev, t), ev["p"]
-        rec = self.records.get(pid)
-        if rec is None:
-            return
-        if rec.status == "rejected":
-            raise RuntimeError(f"drtOnline removed customer {pid}, but SUMO picked it up at t={t}")
-        rec.accept(min(self.dispatched.get(pid, t), t))
-        rec.pick_up(ev["v"], arrival=stop.arrival, pickup_time=t)
-        self.early_pickups += t < rec.trip.request.earliest_pickup
-        stop.boarded.append(pid)
-        self.onboard[ev["v"]].add(pid)
-
-    def _on_alight(self, ev: dict[str, Any], t: float) -> None:
-        stop, pid = self._stop(ev, t), ev["p"]
-        rec = self.records.get(pid)
-        if rec is None:
-            return
-        rec.drop_off(dropoff_time=stop.arrival)
-        stop.alighted.append(pid)
-        self.onboard[ev["v"]].discard(pid)
-
-    def _on_lost(self, ev: dict[str, Any], t: float) -> None:
-        log.warning("t=%s: SUMO removed taxi %s; the fleet goes on without it", t, ev["v"])
-        self.lost[ev["v"]] = t
-        self.open.pop(ev["v"], None)
-
-    def _log(self, vid: VehicleId, stop: _OpenStop, t: float) -> None:
-        if not stop.boarded and not stop.alighted:
-            return  # an idle stop
-        kind = "+".join(k for k, ids in (("pickup", stop.boarded), ("dropoff", stop.alighted)) if ids)
-        self.outputs.add_stop(
-            StopRecord(
-                vehicle=vid,
-                edge=stop.edge,
-                offset=stop.offset,
-                arrival=stop.arrival,
-                departure=t,
-                kind=kind,
-                boarded=tuple(stop.boarded),
-                alighted=tuple(stop.alighted),
-                occupancy_after=len(self.onboard[vid]),
-                odometer=stop.odometer,
-                plan_time=math.nan,
-                planned_arrival=math.nan,
-            )
-        )
 
 
 def _version(dist: str) -> str:
