@@ -9,8 +9,8 @@ import pandas as pd
 
 from prebook_sumo.config import load_config
 from prebook_sumo.drt_replay import DrtReplay
-from prebook_sumo.model import Position, Request, RequestKind, ServiceParams, TripSpec
-from prebook_sumo.results.writers import RunOutputs, read_stops
+from prebook_sumo.model import Position, Request, RequestKind, RequestStatus, ServiceParams, TripSpec
+from prebook_sumo.results.writers import RunFiles, read_stops, request_row
 
 from conftest import DEMO_CONFIG
 
@@ -23,9 +23,8 @@ def _trip(rid: str, t_e: float) -> TripSpec:
 def _replay(tmp_path: Path, events: list[dict], tail: str = "") -> tuple[DrtReplay, dict]:
     log = tmp_path / "events.jsonl"
     log.write_text("".join(json.dumps(e) + "\n" for e in events) + tail)
-    outputs = RunOutputs(tmp_path / "out", load_config(DEMO_CONFIG, []), ServiceParams())
-    trips = {"r1": _trip("r1", 10.0), "r2": _trip("r2", 20.0)}
-    replay = DrtReplay(trips, ServiceParams(), ["v0"], 0.0, outputs)
+    outputs = RunFiles(tmp_path / "out", load_config(DEMO_CONFIG, []), ServiceParams())
+    replay = DrtReplay([_trip("r1", 10.0), _trip("r2", 20.0)], ["v0"], 0.0, outputs)
     end = replay.read(log)
     outputs.close()
     return replay, end
@@ -45,13 +44,16 @@ def test_a_ride_becomes_a_served_record_with_its_two_stops(tmp_path: Path):
         {"e": "end", "t": 400, "odometers": {"v0": 1200.0}, "teleports": 0},
     ]
     replay, end = _replay(tmp_path, ev)
-    r1, r2 = replay.records["r1"].row(), replay.records["r2"].row()
+    r1, r2 = (request_row(replay.ledger[rid], ServiceParams()) for rid in ("r1", "r2"))
     assert (r1["status"], r1["answer_time"], r1["pickup_time"], r1["dropoff_time"]) == ("served", 30, 61, 200)
     assert (r2["status"], r2["answer_time"]) == ("rejected", 300)
     stops = read_stops(tmp_path / "out" / "vehicle_stops.csv")
     assert stops["kind"].tolist() == ["pickup", "dropoff"]
     assert stops["occupancy_after"].tolist() == [1, 0] and stops["odometer"].tolist() == [100.0, 1100.0]
     assert end["odometers"] == {"v0": 1200.0} and replay.early_pickups == 0
+    log = pd.read_csv(tmp_path / "out" / "request_log.csv")
+    assert log["status"].tolist() == ["accepted", "onboard", "served", "rejected"]
+    assert log["time"].tolist() == [30, 61, 200, 300]
 
 
 def test_a_cut_off_log_is_read_up_to_its_last_whole_line(tmp_path: Path):
@@ -63,7 +65,7 @@ def test_a_cut_off_log_is_read_up_to_its_last_whole_line(tmp_path: Path):
     ]
     replay, end = _replay(tmp_path, ev, tail='{"e": "stop_end", "t": 9')
     assert end == {} and replay.odometers == {"v0": 100.0} and replay.last_time == 61
-    assert replay.records["r1"].status == "onboard"
+    assert replay.ledger.status("r1") is RequestStatus.ONBOARD
     assert len(pd.read_csv(tmp_path / "out" / "vehicle_stops.csv")) == 1
 
 

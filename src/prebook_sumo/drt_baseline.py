@@ -1,12 +1,13 @@
 """Peer baseline: the same scenario served by SUMO's pooling dispatcher ``drtOnline.py``.
 
-``prebook-sumo baseline --dispatcher drtOnline`` builds the scenario exactly as
-:class:`prebook_sumo.baseline.BaselineRun` does (same net, seed, requests, fleet size,
-seeded start positions, capacity, boarding time), runs SUMO's own
+``prebook-sumo baseline --dispatcher drtOnline`` takes the scenario of
+:class:`prebook_sumo.baseline.BaselineRun` (:class:`prebook_sumo.scenario.Scenario`: same
+net, requests, fleet ids and seeded start positions; same capacity and boarding time), runs SUMO's own
 ``tools/drt/drtOnline.py`` (RTV graph + ILP on PuLP/CBC, unchanged, see
 :mod:`prebook_sumo.sumo.drt_online`) and turns what SUMO did into our outputs
 (``requests.csv``, ``vehicle_stops.csv``, ``vehicle_odometers.csv``, ``kpis.json``,
-``config.resolved.yaml``, ``tripinfo.xml``, ``edgedata.xml``, ``baseline.json``), so
+``request_log.csv``, ``config.resolved.yaml``, ``tripinfo.xml``, ``edgedata.xml``,
+``baseline.json``; the folder is claimed by :func:`prebook_sumo.baseline.run_baseline`), so
 ``prebook-sumo audit`` and ``prebook-sumo compare`` read the folder like any other.
 
 How our service rules map onto drtOnline (also written to ``baseline.json``):
@@ -57,7 +58,6 @@ from __future__ import annotations
 import json
 import logging
 import math
-import random
 import time
 from importlib import metadata
 from pathlib import Path
@@ -67,9 +67,9 @@ from prebook_sumo.config import Config
 from prebook_sumo.drt_replay import DrtReplay
 from prebook_sumo.errors import ConfigError
 from prebook_sumo.model import RequestId, RequestKind, TripSpec, VehicleId
-from prebook_sumo.planning.schedule import make_trip
-from prebook_sumo.results.writers import RunOutputs
-from prebook_sumo.simulation.loop import RunResult, build_network, initial_positions, load_requests
+from prebook_sumo.results.writers import RunFiles, RunStats
+from prebook_sumo.scenario import Scenario
+from prebook_sumo.simulation.loop import RunResult
 from prebook_sumo.sumo.drt_online import (
     DRT_ONLINE,
     EVENTS_FILE,
@@ -93,7 +93,7 @@ class DrtOnlineRun:
 
     def __init__(
         self,
-        cfg: Config,
+        cfg: Config | Scenario,
         output_dir: Path | None = None,
         *,
         dispatch_period: float | None = None,
@@ -101,6 +101,9 @@ class DrtOnlineRun:
         routing_algorithm: str = "dijkstra",
         prebooking_mode: str = "at_pickup",
     ) -> None:
+        scenario = cfg if isinstance(cfg, Scenario) else None
+        cfg = scenario.cfg if scenario is not None else cfg
+        assert isinstance(cfg, Config)
         if cfg.background.file is not None:
             raise ConfigError(
                 f"{cfg.source}: background.file is set, but the SUMO-dispatcher baseline does not take "
@@ -131,15 +134,12 @@ class DrtOnlineRun:
         self.prebooking_mode = prebooking_mode
         self.output_dir = Path(output_dir or cfg.output.dir)
         self.params = cfg.service_params
-        self.network = build_network(cfg)
-        # the same random sequence as CoSimulation: requests first, then start positions
-        rng = random.Random(cfg.simulation.seed)
-        requests = load_requests(cfg, self.network, rng)
-        self.trips: dict[RequestId, TripSpec] = {
-            r.id: make_trip(r, self.network, self.params) for r in requests
-        }
-        self.start_positions = initial_positions(self.network, cfg.fleet.size, rng)
-        self.vehicle_ids: list[VehicleId] = [f"v{k:03d}" for k in range(cfg.fleet.size)]
+        # the scenario of our run and of the greedy peers: same trips, fleet ids, start positions
+        self.scenario = scenario if scenario is not None else Scenario.from_config(cfg)
+        self.network = self.scenario.network
+        self.trips: dict[RequestId, TripSpec] = dict(self.scenario.trips)
+        self.start_positions = self.scenario.start_positions
+        self.vehicle_ids: list[VehicleId] = list(self.scenario.fleet_ids)
 
     # -- scenario in drtOnline's terms ----------------------------------------------------
     def customers(self) -> list[DrtCustomer]:
@@ -195,7 +195,7 @@ class DrtOnlineRun:
         """Run drtOnline.py and write the outputs. Ctrl-C stops it; the outputs of the
         part simulated so far are written and KeyboardInterrupt is raised again."""
         wall0 = time.perf_counter()
-        outputs = RunOutputs(self.output_dir, self.cfg, self.params)
+        outputs = RunFiles(self.output_dir, self.cfg, self.params)
         self._write_note()
         taxis = [
             DrtTaxi(v, p.edge, p.offset) for v, p in zip(self.vehicle_ids, self.start_positions, strict=True)
@@ -213,22 +213,30 @@ class DrtOnlineRun:
         except BaseException:
             outputs.close()
             raise
-        replay = DrtReplay(self.trips, self.params, self.vehicle_ids, self.cfg.simulation.start, outputs)
-        end = replay.read(result.events if result else self.output_dir / EVENTS_FILE)
+        try:
+            replay = DrtReplay(self.trips.values(), self.vehicle_ids, self.cfg.simulation.start, outputs)
+            end = replay.read(result.events if result else self.output_dir / EVENTS_FILE)
+        except BaseException:
+            outputs.close()
+            raise
         sumo_s = float(end.get("sumo_seconds", math.nan))
         drt_wall = result.wall_seconds if result else math.nan
-        kpis = outputs.write(
-            records=replay.records,
+        kpis, requests, stops = outputs.write(
+            records=list(replay.ledger),
+            stops=replay.stops,
             odometers=end.get("odometers", replay.odometers),
-            wall_seconds=time.perf_counter() - wall0,
-            sumo_seconds=sumo_s,
-            operator_seconds=drt_wall - sumo_s - float(end.get("observer_seconds", 0.0)),
-            batches=int((replay.last_time - self.cfg.simulation.start) // self.dispatch_period),
-            teleports=int(end.get("teleports", 0)),
-            repositionings=0,
-            push_errors=0,
-            interrupted=interrupted,
-            network=self.network,
+            stats=RunStats(
+                wall_seconds=time.perf_counter() - wall0,
+                sumo_seconds=sumo_s,
+                operator_seconds=drt_wall - sumo_s - float(end.get("observer_seconds", 0.0)),
+                batches=int((replay.last_time - self.cfg.simulation.start) // self.dispatch_period),
+                teleports=int(end.get("teleports", 0)),
+                repositionings=0,
+                suboptimal_batches=0,
+                push_errors=0,
+                interrupted=interrupted,
+            ),
+            fleet_ids=frozenset(self.vehicle_ids),
         )
         self._write_note(
             exact_solution=result.exact if result else None,
@@ -239,7 +247,7 @@ class DrtOnlineRun:
         )
         if interrupted:
             raise KeyboardInterrupt
-        return RunResult(self.output_dir, kpis)
+        return RunResult(self.output_dir, kpis, requests, stops)
 
     def _write_note(self, **extra: Any) -> None:
         kinds = {k.value: sum(t.request.kind is k for t in self.trips.values()) for k in RequestKind}
@@ -281,7 +289,7 @@ def _version(dist: str) -> str:
 
 
 def run_drt_online(
-    cfg: Config,
+    cfg: Config | Scenario,
     output_dir: Path | None = None,
     *,
     dispatch_period: float | None = None,

@@ -1,5 +1,7 @@
 """The drtOnline peer's event log (written by :mod:`prebook_sumo.sumo.drt_online_runner`)
-replayed into our request records and stop log.
+replayed into the run's :class:`~prebook_sumo.simulation.ledger.Ledger` (its events go to
+``request_log.csv`` as they are replayed) and stop log (``vehicle_stops.csv``, appended as
+each stop is closed, kept in :attr:`DrtReplay.stops` for the KPIs).
 
 The rules are those of :class:`prebook_sumo.baseline.BaselineRun`: a stop SUMO reports
 opens a stop record; the customers who board or alight while it lasts are attached to
@@ -14,12 +16,14 @@ from __future__ import annotations
 import json
 import logging
 import math
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from prebook_sumo.model import RequestId, ServiceParams, TripSpec, VehicleId
-from prebook_sumo.results.writers import RequestRecord, RunOutputs, StopRecord
+from prebook_sumo.model import RequestId, RequestStatus, StopEvent, TripSpec, VehicleId
+from prebook_sumo.results.writers import RunFiles
+from prebook_sumo.simulation.ledger import Ledger
 
 log = logging.getLogger(__name__)
 
@@ -35,18 +39,18 @@ class _OpenStop:
 
 
 class DrtReplay:
-    """Turns the runner's event log into request records and the stop log."""
+    """Turns the runner's event log into the ledger's records and the stop log."""
 
     def __init__(
         self,
-        trips: dict[RequestId, TripSpec],
-        params: ServiceParams,
-        vehicle_ids: list[VehicleId],
+        trips: Iterable[TripSpec],
+        vehicle_ids: Iterable[VehicleId],
         start: float,
-        outputs: RunOutputs,
+        outputs: RunFiles,
     ) -> None:
         self.outputs = outputs
-        self.records = {rid: RequestRecord.of(tr, params) for rid, tr in trips.items()}
+        self.ledger = Ledger(trips, sink=outputs.add_request_event)
+        self.stops: list[StopEvent] = []
         self.onboard: dict[VehicleId, set[RequestId]] = {v: set() for v in vehicle_ids}
         self.open: dict[VehicleId, _OpenStop] = {}
         self.dispatched: dict[RequestId, float] = {}
@@ -82,9 +86,9 @@ class DrtReplay:
             self.dispatched.setdefault(pid, t)
 
     def _on_reject(self, ev: dict[str, Any], t: float) -> None:
-        rec = self.records.get(ev["p"])
-        if rec is not None and rec.status == "pending":
-            rec.reject(t)
+        pid = ev["p"]
+        if pid in self.ledger and self.ledger.status(pid) is RequestStatus.PENDING:
+            self.ledger.reject(pid, t)
 
     def _on_stop_start(self, ev: dict[str, Any], t: float) -> None:
         vid = ev["v"]
@@ -107,23 +111,21 @@ class DrtReplay:
 
     def _on_board(self, ev: dict[str, Any], t: float) -> None:
         stop, pid = self._stop(ev, t), ev["p"]
-        rec = self.records.get(pid)
-        if rec is None:
+        if pid not in self.ledger:
             return
-        if rec.status == "rejected":
+        if self.ledger.status(pid) is RequestStatus.REJECTED:
             raise RuntimeError(f"drtOnline removed customer {pid}, but SUMO picked it up at t={t}")
-        rec.accept(min(self.dispatched.get(pid, t), t))
-        rec.pick_up(ev["v"], arrival=stop.arrival, pickup_time=t)
-        self.early_pickups += t < rec.trip.request.earliest_pickup
+        self.ledger.accept(pid, min(self.dispatched.get(pid, t), t))
+        self.ledger.pick_up(pid, ev["v"], arrival=stop.arrival, pickup_time=t)
+        self.early_pickups += t < self.ledger[pid].trip.earliest_pickup
         stop.boarded.append(pid)
         self.onboard[ev["v"]].add(pid)
 
     def _on_alight(self, ev: dict[str, Any], t: float) -> None:
         stop, pid = self._stop(ev, t), ev["p"]
-        rec = self.records.get(pid)
-        if rec is None:
+        if pid not in self.ledger:
             return
-        rec.drop_off(dropoff_time=stop.arrival)
+        self.ledger.drop_off(pid, stop.arrival)
         stop.alighted.append(pid)
         self.onboard[ev["v"]].discard(pid)
 
@@ -135,20 +137,18 @@ class DrtReplay:
     def _log(self, vid: VehicleId, stop: _OpenStop, t: float) -> None:
         if not stop.boarded and not stop.alighted:
             return  # an idle stop
-        kind = "+".join(k for k, ids in (("pickup", stop.boarded), ("dropoff", stop.alighted)) if ids)
-        self.outputs.add_stop(
-            StopRecord(
-                vehicle=vid,
-                edge=stop.edge,
-                offset=stop.offset,
-                arrival=stop.arrival,
-                departure=t,
-                kind=kind,
-                boarded=tuple(stop.boarded),
-                alighted=tuple(stop.alighted),
-                occupancy_after=len(self.onboard[vid]),
-                odometer=stop.odometer,
-                plan_time=math.nan,
-                planned_arrival=math.nan,
-            )
+        event = StopEvent(
+            vehicle=vid,
+            edge=stop.edge,
+            offset=stop.offset,
+            arrival=stop.arrival,
+            departure=t,
+            boarded=tuple(stop.boarded),
+            alighted=tuple(stop.alighted),
+            occupancy_after=len(self.onboard[vid]),
+            odometer=stop.odometer,
+            plan_time=math.nan,
+            planned_arrival=math.nan,
         )
+        self.stops.append(event)
+        self.outputs.add_stop(event)
