@@ -14,8 +14,9 @@ import pytest
 from prebook_sumo.baseline import BaselineRun, run_baseline
 from prebook_sumo.config import load_config
 from prebook_sumo.drt_baseline import DrtOnlineRun
-from prebook_sumo.errors import ConfigError
+from prebook_sumo.errors import ConfigError, OutputError
 from prebook_sumo.results.audit import audit_run
+from prebook_sumo.results.run_dir import read_marker
 from prebook_sumo.results.writers import REQUEST_COLUMNS, STOP_COLUMNS
 from prebook_sumo.sumo import drt_online
 from prebook_sumo.sumo.drt_online import DrtOnlineProcess, parse_drt_options
@@ -57,6 +58,21 @@ def test_drt_online_run_passes_the_audit(run_dir: Path):
     for name in ("tripinfo.xml", "edgedata.xml", "config.resolved.yaml", "vehicle_odometers.csv"):
         assert (run_dir / name).is_file()
     assert report.checked["fleet_km_tripinfo"] > 0  # odometers agree with SUMO's tripinfo
+
+
+def test_drt_online_claims_its_folder_like_every_run(run_dir: Path, tmp_path: Path):
+    """run.json says complete; request_log.csv has every answer and boarding; a non-empty
+    folder is refused before drtOnline starts unless --overwrite."""
+    marker = read_marker(run_dir)
+    assert marker is not None and marker["status"] == "complete" and marker["command"] == "baseline drtOnline"
+    log = pd.read_csv(run_dir / "request_log.csv")
+    req = pd.read_csv(run_dir / "requests.csv")
+    assert (log["status"] == "onboard").sum() == (req["status"] == "served").sum()
+    assert (log["status"] == "rejected").sum() == (req["status"] == "rejected").sum()
+    (tmp_path / "notes.txt").write_text("not a run")
+    with pytest.raises(OutputError, match="not empty"):
+        run_baseline(load_config(DEMO_CONFIG, SHORT), "drtOnline", tmp_path, progress=False)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["notes.txt"]
 
 
 def test_baseline_json_names_drt_online_and_its_mapping(run_dir: Path):
