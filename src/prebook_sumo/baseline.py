@@ -53,6 +53,7 @@ from typing import Any
 from tqdm import tqdm
 
 from prebook_sumo.config import Config
+from prebook_sumo.drt_baseline import DRT_ONLINE, run_drt_online  # drtOnline peer (own module)
 from prebook_sumo.errors import ConfigError
 from prebook_sumo.model import RequestId, RequestKind, RequestStatus, StopEvent, TripSpec, VehicleId
 from prebook_sumo.results.run_dir import config_inputs, run_folder
@@ -458,10 +459,28 @@ def run_baseline(
     dispatch_params: str = "",
     routing_algorithm: str = "dijkstra",
     overwrite: bool = False,
+    prebooking_mode: str = "at_pickup",
 ) -> RunResult:
+    """Run SUMO's ``dispatcher`` on the scenario in the claimed folder ``output_dir``
+    (``drtOnline``: SUMO's tools/drt/drtOnline.py, :mod:`prebook_sumo.drt_baseline`)."""
     config = cfg.cfg if isinstance(cfg, Scenario) else cfg
+    if dispatcher != DRT_ONLINE and prebooking_mode != "at_pickup":
+        raise ConfigError(
+            f"--prebooking-mode {prebooking_mode}: SUMO's taxi dispatchers take pre-booked customers "
+            "only at their earliest pick-up (at_pickup); 'advance' is for --dispatcher drtOnline"
+        )
     out = Path(output_dir or config.output.dir)
     with run_folder(out, config_inputs(config), overwrite=overwrite, command=f"baseline {dispatcher}"):
+        if dispatcher == DRT_ONLINE:
+            return run_drt_online(
+                cfg,
+                out,
+                dispatch_period=dispatch_period,
+                dispatch_params=dispatch_params,
+                routing_algorithm=routing_algorithm,
+                prebooking_mode=prebooking_mode,
+                progress=config.output.progress if progress is None else progress,
+            )
         return BaselineRun(
             cfg,
             dispatcher,
