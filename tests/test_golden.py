@@ -2,7 +2,10 @@
 of the loop and the speed work (issues 12 and 13).
 
 ``tests/golden/<case>/`` holds ``requests.csv``, ``vehicle_stops.csv`` and ``kpis.json`` of the
-run as it was on commit fe9b3ea. The two tables must be byte-identical; ``kpis.json`` must be
+run: ``demo`` as it was on commit fe9b3ea (before the refactoring and the speed work);
+``demo_pb25`` regenerated when FBO's default solver changed from CP-SAT to HiGHS (same model and
+objective; CP-SAT stopped at its 30 s limit in 3 of 4 windows, so the old copy depended on the
+machine's load), with solver limits that never bind. The two tables must be byte-identical; ``kpis.json`` must be
 identical except for its wall-clock times. Regenerate a golden copy only for a change that is
 meant to change decisions, and say so in the commit.
 """
@@ -24,7 +27,13 @@ pytestmark = pytest.mark.sumo
 GOLDEN = ROOT / "tests" / "golden"
 CASES = {
     "demo": [],
-    "demo_pb25": ["demand.prebooking_share=0.25"],
+    # solver limits far above what the solvers need: the decisions must not depend on the
+    # machine's speed (with the default 10 s / 30 s limits a loaded machine cut solves short)
+    "demo_pb25": [
+        "demand.prebooking_share=0.25",
+        "operator.fbo.time_limit=900",
+        "operator.alonso_mora.time_limit=900",
+    ],
 }
 
 

@@ -181,7 +181,9 @@ class FboConfig:
     n_batch_max_s: int = _f(20, "N_batch^max,s: requests per batch", **_range(1, 100_000))
     time_limit: float = _f(30.0, "solver time limit per window [s]", **_range(0, DAY, lo_open=True))
     num_workers: int = _f(2, "solver threads", **_range(1, 64))
-    solver: Literal["cpsat", "highs"] = _f("cpsat", "flow-ILP solver per window: CP-SAT or HiGHS")
+    solver: Literal["cpsat", "highs"] = _f(
+        "highs", "flow-ILP solver per window: HiGHS (6x less solver time on Manhattan) or CP-SAT"
+    )
     latest_start: bool = _f(
         False, "a bundle may also start later than its first t_e (start copies every start_step s)"
     )
