@@ -6,8 +6,8 @@ run: ``demo`` as it was on commit fe9b3ea (before the refactoring and the speed 
 ``demo_pb25`` regenerated when FBO's default solver changed from CP-SAT to HiGHS (same model and
 objective; CP-SAT stopped at its 30 s limit in 3 of 4 windows, so the old copy depended on the
 machine's load), with solver limits that never bind. The two tables must be byte-identical;
-``kpis.json`` must be identical except for its wall-clock times. Regenerate a golden copy only for a change that is
-meant to change decisions, and say so in the commit.
+``kpis.json`` must be identical except for its wall-clock times. Regenerate a golden copy
+only for a change that is meant to change decisions, and say so in the commit.
 """
 
 from __future__ import annotations
