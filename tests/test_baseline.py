@@ -168,7 +168,8 @@ def test_background_traffic_is_refused_not_ignored(tmp_path: Path):
 
 
 def test_cli_baseline_subcommand(tmp_path: Path, capsys):
-    """`prebook-sumo baseline` runs, prints the summary and the audit, exit code 0."""
+    """`prebook-sumo baseline` runs, prints the summary and the audit, writes its report.html,
+    exit code 0."""
     from prebook_sumo.cli.baseline import register
 
     parser = argparse.ArgumentParser()
@@ -189,6 +190,7 @@ def test_cli_baseline_subcommand(tmp_path: Path, capsys):
     assert args.func(args) == 0
     out = capsys.readouterr().out
     assert "SUMO greedyClosest: served" in out and "PASSED" in out
+    assert (tmp_path / "report.html").is_file() and "report: " in out
 
 
 def test_random_sequence_is_independent_of_global_random():

@@ -87,6 +87,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     )
     b.add_argument("--quiet", action="store_true", help="no progress bar")
     b.add_argument("--no-audit", action="store_true", help="skip the audit of the outputs")
+    b.add_argument("--no-report", action="store_true", help="do not write report.html (plots and maps)")
     b.add_argument(
         "--strict", action="store_true", help="a broken promise (late pick-up, detour) fails the audit too"
     )
@@ -133,13 +134,18 @@ def cmd_baseline(args: argparse.Namespace) -> int:
         print(interrupted_message(out), file=sys.stderr)
         return 130
 
-    return report_run(
+    code = report_run(
         result.output_dir,
         result.kpis,
         label=f"SUMO {args.dispatcher}: ",
         audit=not args.no_audit,
         strict=bool(getattr(args, "strict", False)),
     )
+    if not args.no_report:
+        from prebook_sumo.results.report import write_run_report  # matplotlib: not at CLI start-up
+
+        print(f"report: {write_run_report(result.output_dir).path}")
+    return code
 
 
 def cmd_compare(args: argparse.Namespace) -> int:
