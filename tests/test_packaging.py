@@ -48,7 +48,12 @@ def wheel_venv(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, dict[str
         _sh([str(py), "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"], tmp).stdout.strip()
     )
     (site / "_test_deps.pth").write_text("\n".join(sorted(here)) + "\n")
-    _sh([str(py), "-m", "pip", "install", "--no-deps", "--no-index", "-q", str(wheel)], cwd=tmp)
+    # --ignore-installed: where the checkout is installed in the interpreter the tests run in
+    # (as in CI), pip would otherwise find it "already satisfied" and not install the wheel
+    _sh(
+        [str(py), "-m", "pip", "install", "--no-deps", "--no-index", "--ignore-installed", "-q", str(wheel)],
+        cwd=tmp,
+    )
     env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "VIRTUAL_ENV")}
     env["PATH"] = f"{venv / 'bin'}{os.pathsep}{env.get('PATH', '')}"
     env["XDG_CACHE_HOME"] = str(tmp / "cache")
