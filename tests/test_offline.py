@@ -428,3 +428,39 @@ def test_study_tool_writes_table_and_plot(tmp_path):
     ref = csv[csv["planner"] == "FBO(3,1)"]
     assert ref["relative_objective"].tolist() == pytest.approx([1.0, 1.0])
     assert len(table) == len(csv) == 8
+
+
+def test_study_on_a_scenario_config_resumes_from_its_table(tmp_path):
+    """With a config the request sets are the run's pre-bookings (the seed selects which),
+    and a study started again skips the rows its table already holds."""
+    import pandas as pd
+
+    from prebook_sumo.config import load_config
+    from prebook_sumo.model import RequestKind
+    from prebook_sumo.scenario import Scenario
+    from prebook_sumo.studies.offline import run_study, scenario_instances
+
+    from conftest import DEMO_CONFIG
+
+    sets = ["demand.prebooking_share=0.5", "simulation.end=1800", "fleet.size=4"]
+    instances = scenario_instances(DEMO_CONFIG, sets)
+    trips, vehicles, _, _ = instances(3)
+    cfg = load_config(DEMO_CONFIG, [*sets, "simulation.seed=3", "demand.seed=3"])
+    expected = [
+        t.request.id
+        for t in Scenario.from_config(cfg).trips.values()
+        if t.request.kind is RequestKind.PREBOOKED
+    ]
+    assert [t.request.id for t in trips] == expected and len(expected) > 5
+    assert len(vehicles) == 4
+    assert [t.request.id for t in instances(4)[0]] != expected  # another seed, another request set
+
+    kw = dict(out_dir=tmp_path, seeds=(3,), fbo_grid=((3, 1),), insertion_grid=(1,), time_limit=2.0)
+    first = run_study(instances=instances, **kw)
+    assert set(first["planner"]) == {"FBO(3,1)", "I(1)"} and (first["n_requests"] == len(expected)).all()
+
+    def no_more_runs(seed):
+        raise AssertionError(f"seed {seed} is already in the table")
+
+    again = run_study(instances=no_more_runs, **kw)
+    pd.testing.assert_frame_equal(again[first.columns], first, check_dtype=False)

@@ -23,28 +23,40 @@ windows               FBO: rolling-horizon windows; ``optimal_windows`` of them 
 
 ``offline_study_summary.csv`` holds the mean per planner; ``offline_study.png`` plots mean
 computation time against mean relative objective.
+
+Two sources of request sets: synthetic pre-bookings on any net (:func:`synthetic_instances`,
+cheap, for tests and small nets), or a scenario config (:func:`scenario_instances`: the
+pre-booked customers of a run, e.g. the seed's Manhattan day, its 10 % request set chosen by
+the seed, its fleet's start positions and its oracle with the config's travel-time factors).
+Whole-day instances take hours per seed, so the table is rewritten after every planner and
+a study started again skips the (seed, planner) rows its table already holds.
 """
 
 from __future__ import annotations
 
 import random
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
+from typing import Any
 
 import pandas as pd
 from matplotlib.figure import Figure
 
-from prebook_sumo.config import FboConfig, InsertionConfig
+from prebook_sumo.config import FboConfig, InsertionConfig, load_config
 from prebook_sumo.data.demand import split_prebooked, synthetic_requests
-from prebook_sumo.model import Position, ServiceParams, TripSpec, VehicleState
+from prebook_sumo.model import Position, RequestKind, ServiceParams, TripSpec, VehicleState
 from prebook_sumo.network.oracle import SumoNetwork
 from prebook_sumo.planning.interfaces import PrebookingPlanner
 from prebook_sumo.planning.offline.fbo import FboPlanner
 from prebook_sumo.planning.offline.insertion import InsertionPlanner
 from prebook_sumo.planning.schedule import make_trip
+from prebook_sumo.scenario import Scenario
 
 SEED_FBO_GRID = tuple((s, c) for s in (10, 20, 30) for c in (1, 2, 3))
 SEED_INSERTION_GRID = (5, 10, 25, 50)
+
+Instance = tuple[list[TripSpec], list[VehicleState], SumoNetwork, ServiceParams]
+"""One request set: the pre-bookings, the fleet at the start, the oracle, the promises."""
 
 
 def make_instance(
@@ -79,6 +91,39 @@ def make_instance(
     return trips, vehicles
 
 
+def synthetic_instances(
+    net: SumoNetwork, *, n_requests: int, n_vehicles: int, horizon: float, params: ServiceParams
+) -> Callable[[int], Instance]:
+    """Request sets of :func:`make_instance` by seed."""
+
+    def at(seed: int) -> Instance:
+        trips, vehicles = make_instance(
+            net, seed, n_requests=n_requests, n_vehicles=n_vehicles, horizon=horizon, params=params
+        )
+        return trips, vehicles, net, params
+
+    return at
+
+
+def scenario_instances(config: Path, overrides: Sequence[str] = ()) -> Callable[[int], Instance]:
+    """Request sets of a scenario config by seed: the seed goes to ``simulation.seed`` (start
+    positions) and ``demand.seed`` (which requests, who pre-books), as in the seed grid's
+    ``seed_keys``; the instance is the run's pre-booked customers and its fleet at the start."""
+    network: SumoNetwork | None = None
+
+    def at(seed: int) -> Instance:
+        nonlocal network
+        cfg = load_config(config, [*overrides, f"simulation.seed={seed}", f"demand.seed={seed}"])
+        sc = Scenario.from_config(cfg)
+        network = sc.network if network is None else network  # the net is the same for every seed
+        pre = [t for t in sc.trips.values() if t.request.kind is RequestKind.PREBOOKED]
+        t0 = cfg.simulation.start
+        vehicles = [VehicleState(v, p, t0) for v, p in zip(sc.fleet_ids, sc.start_positions, strict=True)]
+        return pre, vehicles, network, cfg.service_params
+
+    return at
+
+
 def planner_variants(
     fbo_grid: Sequence[tuple[int, int]],
     insertion_grid: Sequence[int],
@@ -97,7 +142,7 @@ def planner_variants(
 
 
 def run_study(
-    net: SumoNetwork,
+    net: SumoNetwork | None = None,
     *,
     out_dir: Path,
     seeds: Sequence[int] = (0, 1, 2),
@@ -108,20 +153,40 @@ def run_study(
     insertion_grid: Sequence[int] = SEED_INSERTION_GRID,
     time_limit: float = 30.0,
     params: ServiceParams | None = None,
+    instances: Callable[[int], Instance] | None = None,
     progress: bool = False,
 ) -> pd.DataFrame:
     """Run every planner variant on every seed's request set; write the table and plot
-    (see the module docstring) into ``out_dir`` and return the table."""
+    (see the module docstring) into ``out_dir`` and return the table.
+
+    The request sets come from ``instances`` (e.g. :func:`scenario_instances`), else are
+    synthetic on ``net``. Rows already in ``out_dir/offline_study.csv`` are kept, not rerun."""
     if not fbo_grid:
         raise ValueError("the study needs at least one FBO variant: the first is the reference")
-    params = params or ServiceParams()
-    rows = []
-    for seed in seeds:
-        trips, vehicles = make_instance(
-            net, seed, n_requests=n_requests, n_vehicles=n_vehicles, horizon=horizon, params=params
+    if instances is None:
+        if net is None:
+            raise ValueError("run_study needs a net or an instance source")
+        instances = synthetic_instances(
+            net,
+            n_requests=n_requests,
+            n_vehicles=n_vehicles,
+            horizon=horizon,
+            params=params or ServiceParams(),
         )
-        for name, knobs, planner in planner_variants(fbo_grid, insertion_grid, time_limit):
-            result = planner(trips, vehicles, net, params)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    table_path = out_dir / "offline_study.csv"
+    previous = pd.read_csv(table_path) if table_path.is_file() else pd.DataFrame(columns=["seed", "planner"])
+    rows: list[dict[str, Any]] = [{str(k): v for k, v in r.items()} for r in previous.to_dict("records")]
+    done = set(zip(previous["seed"].astype(int), previous["planner"].astype(str), strict=True))
+    for seed in seeds:
+        variants = planner_variants(fbo_grid, insertion_grid, time_limit)
+        if all((seed, name) in done for name, _, _ in variants):
+            continue
+        trips, vehicles, oracle, service = instances(seed)
+        for name, knobs, planner in variants:
+            if (seed, name) in done:
+                continue
+            result = planner(trips, vehicles, oracle, service)
             rows.append(
                 {
                     "seed": seed,
@@ -136,6 +201,7 @@ def run_study(
                     **_solver_columns(planner),
                 }
             )
+            pd.DataFrame(rows).to_csv(table_path, index=False)  # a stopped study keeps its rows
             if progress:
                 r = rows[-1]
                 print(
@@ -144,12 +210,12 @@ def run_study(
                     flush=True,
                 )
     table = pd.DataFrame(rows)
+    table = table[table["seed"].isin(seeds)].reset_index(drop=True)
     reference = f"FBO({fbo_grid[0][0]},{fbo_grid[0][1]})"
     ref = table[table["planner"] == reference].set_index("seed")
     table["relative_objective"] = table["objective"] / table["seed"].map(ref["objective"])
     table["relative_runtime"] = table["runtime_s"] / table["seed"].map(ref["runtime_s"])
-    out_dir.mkdir(parents=True, exist_ok=True)
-    table.to_csv(out_dir / "offline_study.csv", index=False)
+    table.to_csv(table_path, index=False)
     summary = summarize(table)
     summary.to_csv(out_dir / "offline_study_summary.csv", index=False)
     plot(summary, out_dir / "offline_study.png", reference)
