@@ -14,7 +14,16 @@ from prebook_sumo.config import load_config
 from prebook_sumo.data.demand import synthetic_requests, write_requests
 from prebook_sumo.errors import ConfigError
 from prebook_sumo.model import Position
-from prebook_sumo.network.learned_times import PRIOR_WEIGHT, LearnedTimes, Traversal, TraversalTracker
+from prebook_sumo.network.learned_times import (
+    LEARNED_FILE,
+    PRIOR_WEIGHT,
+    LearnedTimes,
+    Traversal,
+    TraversalTracker,
+    load_learned,
+    net_fingerprint,
+    save_learned,
+)
 from prebook_sumo.network.oracle import SumoNetwork
 from prebook_sumo.results.audit import audit_run
 from prebook_sumo.simulation.loop import run
@@ -101,6 +110,40 @@ def test_quantile_times_are_mean_plus_z_sd_and_consistent_with_leg_matrices() ->
     assert np.all(quant[expect > 0] > expect[expect > 0])
 
 
+def test_saved_sums_give_the_same_estimates_and_only_on_their_own_net(tmp_path: Path, demo_network) -> None:
+    """A warm start adds exactly the saved hourly sums (and the standardized errors that set z);
+    a file from another net, a damaged file, or the key without learned times are refused."""
+    net = demo_network
+    model = _model(net)
+    dst = net.arc_src.copy()
+    for (_, b), k in net.arc_of.items():
+        dst[k] = b
+    rng = np.random.default_rng(7)
+    for e in rng.choice(len(net.edge_ids), 500):
+        k = int(np.nonzero(net.arc_src == e)[0][0])
+        t = float(rng.uniform(0, 3 * 3600))
+        model.add(Traversal(int(e), int(dst[k]), t, float(rng.uniform(1.2, 3.0)) * net.free_time[e] + 3.0))
+    fp = net_fingerprint(net.edge_ids, net.arc_src)
+    path = tmp_path / LEARNED_FILE
+    save_learned(path, model, fp, [0.5, 1.5, -0.2])
+    fresh = _model(net)
+    assert load_learned(path, fresh, fp) == [0.5, 1.5, -0.2]
+    assert fresh.drives == model.drives == 500 and sorted(fresh.bins) == sorted(model.bins)
+    for t in (100.0, 5000.0, 9000.0):
+        a, b = model.estimate(t, 1.5), fresh.estimate(t, 1.5)
+        np.testing.assert_array_equal(a.mean, b.mean)
+        np.testing.assert_array_equal(a.var, b.var)
+        np.testing.assert_array_equal(a.turn_extra, b.turn_extra)
+    with pytest.raises(ConfigError, match="another net"):
+        load_learned(path, _model(net), fp + 1)
+    bad = tmp_path / "bad.npz"
+    bad.write_bytes(path.read_bytes()[:200])
+    with pytest.raises(ConfigError, match="learned_warm_start"):
+        load_learned(bad, _model(net), fp)
+    with pytest.raises(ConfigError, match=r"needs network\.travel_times = learned"):
+        load_config(DEMO_CONFIG, [f"network.learned_warm_start={path}"])
+
+
 def test_learned_quantile_out_of_range_is_refused() -> None:
     """A quantile below the median would plan promises on optimistic times: refused."""
     with pytest.raises(ConfigError, match="learned_quantile"):
@@ -160,6 +203,12 @@ def test_learned_times_beat_calibrated_factors_under_signals(tmp_path: Path, sig
     err_f = factors["eta_error"]["relative_abs_median"]
     err_l = learned["eta_error"]["relative_abs_median"]
     assert err_l < err_f, (err_l, err_f)
+    # a second run starting from the first's learned times: no warm-up on the factors
+    warm_mode = [*learned_mode, f"network.learned_warm_start={tmp_path / 'learned' / LEARNED_FILE}"]
+    warm = _run(tmp_path / "warm", signal_net, bg, warm_mode)["learned_travel_times"]
+    assert warm["warm_start_drives"] == info["drives"]
+    assert warm["drives"] > 2 * info["drives"] - 100  # its own drives on top
+    assert warm["updates"] > info["updates"]  # learned times from the first batch on
 
 
 def test_a_drive_from_mid_edge_still_waits_at_its_end(demo_network) -> None:

@@ -239,6 +239,13 @@ def _check_cross_fields(cfg: Config, ctx: _Ctx) -> None:
     _check_input_file(net.net_file, "network.net_file", at)
     if net.factors_file is not None:
         _check_input_file(net.factors_file, "network.factors_file", at)
+    if net.learned_warm_start is not None:
+        _check_input_file(net.learned_warm_start, "network.learned_warm_start", at)
+        if net.travel_times != "learned":
+            raise ConfigError(
+                f"{blame('network.learned_warm_start', 'network.travel_times')}network.learned_warm_start "
+                f"needs network.travel_times = learned (it is {net.travel_times})"
+            )
     bg = cfg.background.file
     if bg is not None:
         _check_input_file(bg, "background.file", at)

@@ -87,6 +87,12 @@ class NetworkConfig:
         "are still running",
         **_range(1, 10_000_000),
     )
+    learned_warm_start: Path | None = _f(
+        None,
+        "travel_times=learned: the learned_times.npz an earlier run on the same net wrote into its "
+        "output folder; its drives (per hour, per edge and turn) and its calibrated z are known from "
+        "the start, so no warm-up on the hourly factors (learned_min_drives counts them)",
+    )
     live_interval: float = _f(
         300.0,
         "travel_times=live or learned: seconds between updates of the operator's edge times",

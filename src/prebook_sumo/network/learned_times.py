@@ -20,21 +20,34 @@ The oracle plans on the mean plus z standard deviations of each leg (the quantil
 ``network.learned_quantile``; variances summed along the path: independent edges),
 and tells ETAs and measures detours on the mean (see ``SumoNetwork.set_learned_edge_times``).
 Pure: no SUMO here; the co-simulation feeds road ids (``TraversalTracker``).
+
+A run writes its sums to ``learned_times.npz`` (:func:`save_learned`) and a later run on the
+same net can start from them (``network.learned_warm_start``, :func:`load_learned`): a city's
+signal waits are much the same from one weekday to the next, and a run that starts knowing
+them plans its first hours on them instead of on the hourly factors.
 """
 
 from __future__ import annotations
 
+import hashlib
 import math
-from collections.abc import Iterable, Mapping
+import zipfile
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
 
 import numpy as np
+
+from prebook_sumo.errors import ConfigError
 
 PRIOR_WEIGHT = 3.0  # pseudo-drives of the class prior in each edge's (and turn's) estimate
 PREVIOUS_HOUR_WEIGHT = 0.5  # the previous hour's drives count half in this hour's estimate
 FAST_ROAD_SPEED = 19.0  # m/s: highways (FDR drive, Henry Hudson) form a class of their own
 MIN_CLASS_DRIVES = 30  # fewer drives of a class: its prior is the fallback factor
 MIN_FACTOR = 0.5  # a class prior never runs faster than half the free-flow time
+LEARNED_FILE = "learned_times.npz"
+_BIN_FIELDS = ("n", "s", "ss", "arc_n", "arc_s")
 
 
 @dataclass(frozen=True, slots=True)
@@ -138,7 +151,7 @@ class LearnedTimes:
         x = drive.duration - max(0.0, float(self.arc_fixed[k]))
         if not x > 0:
             return
-        b = self._bin(int(drive.t // 3600) % 24)
+        b = self.bin_of_hour(int(drive.t // 3600) % 24)
         i = drive.edge
         b.n[i] += 1
         b.s[i] += x
@@ -173,7 +186,7 @@ class LearnedTimes:
         wait = np.maximum(mean - np.maximum(run, f), 0.0)
         return LearnedEstimate(mean, var, extra, wait, classes)
 
-    def _bin(self, h: int) -> _Bin:
+    def bin_of_hour(self, h: int) -> _Bin:
         if h not in self.bins:
             ne, na = len(self.free_time), len(self.arc_fixed)
             self.bins[h] = _Bin(np.zeros(ne), np.zeros(ne), np.zeros(ne), np.zeros(na), np.zeros(na))
@@ -211,3 +224,61 @@ def _fit_class(
     pred = a * f + b
     r2 = float((ss - 2 * pred * s + n * pred * pred).sum()) / drives
     return a, b, max(r2, 0.0), drives
+
+
+def net_fingerprint(edge_ids: Sequence[str], arc_src: np.ndarray) -> int:
+    """A checksum of the oracle's edges and turns: sums learnt on one net mean nothing on another."""
+    h = hashlib.sha256("\n".join(edge_ids).encode())
+    h.update(np.ascontiguousarray(arc_src, dtype=np.int64).tobytes())
+    return int.from_bytes(h.digest()[:7], "big")
+
+
+def save_learned(path: Path, model: LearnedTimes, fingerprint: int, residuals: Sequence[float]) -> None:
+    """The hourly sums of ``model`` and the fleet's standardized errors (which set z), compressed
+    (hours without drives are left out)."""
+    arrays: dict[str, Any] = {
+        "fingerprint": np.array(fingerprint, dtype=np.int64),
+        "drives": np.array(model.drives, dtype=np.int64),
+        "residuals": np.asarray(residuals, dtype=np.float64),
+    }
+    for h, b in model.bins.items():
+        for name in _BIN_FIELDS:
+            arrays[f"h{h:02d}_{name}"] = getattr(b, name)
+    tmp = path.with_name(path.name + ".tmp")
+    with tmp.open("wb") as fh:
+        np.savez_compressed(fh, **arrays)
+    tmp.replace(path)
+
+
+def load_learned(path: Path, model: LearnedTimes, fingerprint: int) -> list[float]:
+    """Add the sums saved in ``path`` to ``model``; return the saved standardized errors.
+    A file of another net, or not written by :func:`save_learned`, is a config error."""
+    key = "network.learned_warm_start"
+    try:
+        with path.open("rb") as fh, np.load(fh, allow_pickle=False) as data:
+            arrays = {k: data[k] for k in data.files}
+    except (OSError, ValueError, zipfile.BadZipFile, EOFError) as exc:
+        raise ConfigError(f"{key} = {path}: not a learned_times.npz written by a run ({exc})") from None
+    if "fingerprint" not in arrays or "drives" not in arrays:
+        raise ConfigError(f"{key} = {path}: not a learned_times.npz written by a run (no fingerprint)")
+    if int(arrays["fingerprint"]) != fingerprint:
+        raise ConfigError(
+            f"{key} = {path} was learnt on another net (its edges and turns differ from "
+            "network.net_file's): use a file written by a run on this net"
+        )
+    ne, na = len(model.free_time), len(model.arc_fixed)
+    for h in range(24):
+        parts = [arrays.get(f"h{h:02d}_{name}") for name in _BIN_FIELDS]
+        if all(p is None for p in parts):
+            continue
+        sizes = (ne, ne, ne, na, na)
+        if any(
+            p is None or p.shape != (size,) or not np.isfinite(p).all()
+            for p, size in zip(parts, sizes, strict=True)
+        ):
+            raise ConfigError(f"{key} = {path}: hour {h} is damaged (missing, mis-sized or non-finite sums)")
+        b = model.bin_of_hour(h)
+        for name, p in zip(_BIN_FIELDS, parts, strict=True):
+            getattr(b, name)[:] += p
+    model.drives += int(arrays["drives"])
+    return [float(x) for x in arrays.get("residuals", np.zeros(0))]

@@ -267,6 +267,8 @@ class CoSimulation:
             fleet_ids=self.fleet_ids,
             stopped=self.stopped,
         )
+        if self.times is not None:
+            self.times.save(self.output_dir)
         if self.dispatch is not None and self.dispatch.reposition_log:
             write_repositionings(self.output_dir / REPOSITIONINGS_FILE, self.dispatch.reposition_log)
         if self.cfg.output.table_format == "parquet":

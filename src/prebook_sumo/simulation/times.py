@@ -17,6 +17,7 @@ from __future__ import annotations
 import time
 from collections import deque
 from collections.abc import Collection, Iterable
+from pathlib import Path
 from statistics import NormalDist
 from typing import Any, Protocol
 
@@ -25,7 +26,14 @@ import numpy as np
 from prebook_sumo.config import Config
 from prebook_sumo.model import VehicleId
 from prebook_sumo.network.calibration import SpeedCalibration
-from prebook_sumo.network.learned_times import LearnedTimes, TraversalTracker
+from prebook_sumo.network.learned_times import (
+    LEARNED_FILE,
+    LearnedTimes,
+    TraversalTracker,
+    load_learned,
+    net_fingerprint,
+    save_learned,
+)
 from prebook_sumo.network.live_times import EdgeTimeSmoother, EtaCorrector
 from prebook_sumo.network.oracle import SumoNetwork
 from prebook_sumo.sumo import SumoSession
@@ -46,6 +54,9 @@ class TimesUpdater(Protocol):
     def leg(self, plan_time: float, planned: float, arrival: float, sd: float = 0.0) -> None: ...
 
     def kpis(self) -> dict[str, Any]: ...
+
+    def save(self, output_dir: Path) -> None:
+        """Write what a later run can start from (learned times only)."""
 
 
 class FactorTimes:
@@ -80,6 +91,9 @@ class FactorTimes:
 
     def kpis(self) -> dict[str, Any]:
         return {}
+
+    def save(self, output_dir: Path) -> None:
+        return None
 
 
 class LiveTimes:
@@ -141,6 +155,9 @@ class LiveTimes:
             }
         }
 
+    def save(self, output_dir: Path) -> None:
+        return None
+
 
 QUANTILE_WINDOW = 500  # the fleet's last drives that set the width of the quantile
 QUANTILE_MIN_LEGS = 50  # before: the normal distribution's z
@@ -181,6 +198,11 @@ class LearnedTimesUpdater:
         # realized minus planned time of the fleet's drives to their next stop, in units of
         # the sd the oracle gave them: their q-quantile is the z that makes a quantile hold
         self.residuals: deque[float] = deque(maxlen=QUANTILE_WINDOW)
+        self.fingerprint = net_fingerprint(network.edge_ids, network.arc_src)
+        self.warm_drives = 0
+        if cfg.network.learned_warm_start is not None:
+            self.residuals.extend(load_learned(cfg.network.learned_warm_start, self.model, self.fingerprint))
+            self.warm_drives = self.model.drives
 
     def hour(self, t: float, session: SumoSession, fleet: Iterable[VehicleId]) -> None:
         return None
@@ -226,8 +248,12 @@ class LearnedTimesUpdater:
                 "quantile": self.quantile,
                 "z": self.z,
                 "classes_at_last_update": self.classes,
+                "warm_start_drives": self.warm_drives,
             }
         }
+
+    def save(self, output_dir: Path) -> None:
+        save_learned(output_dir / LEARNED_FILE, self.model, self.fingerprint, list(self.residuals))
 
 
 def times_updater(cfg: Config, network: SumoNetwork, calibration: SpeedCalibration | None) -> TimesUpdater:
