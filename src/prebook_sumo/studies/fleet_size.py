@@ -5,17 +5,26 @@ customers without pre-booking. This searches fleet sizes of a scenario (pre-book
 forced to 0) by bisection on the service rate, which grows with the fleet (not strictly
 in a stochastic simulation, so the curve of every evaluated size is reported, not just
 the answer).
+
+A whole-day point takes many minutes, so a calibration started again into the same output
+folder reuses every point whose run there is complete with exactly the config it would run
+(say, after a stop, or to narrow the bounds): only new sizes are simulated.
 """
 
 from __future__ import annotations
 
 import csv
+import json
 import logging
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
-from prebook_sumo.config import Config, load_config
+import yaml
+
+from prebook_sumo.config import Config, config_to_dict, load_config
+from prebook_sumo.results.run_dir import RunState, read_marker
 from prebook_sumo.simulation.loop import run
 
 log = logging.getLogger(__name__)
@@ -54,6 +63,40 @@ def smallest_fleet(
     return hi, sorted(cache.values(), key=lambda p: p.fleet_size)
 
 
+def finished_kpis(run_dir: Path, cfg: Config) -> dict[str, Any] | None:
+    """The KPIs of a complete run in ``run_dir`` made with exactly ``cfg``, else None."""
+    if (read_marker(run_dir) or {}).get("status") != RunState.COMPLETE:
+        return None
+    try:
+        resolved = yaml.safe_load((run_dir / "config.resolved.yaml").read_text())
+        kpis = json.loads((run_dir / "kpis.json").read_text())
+    except (OSError, yaml.YAMLError, json.JSONDecodeError):
+        return None
+    current = yaml.safe_load(yaml.safe_dump(config_to_dict(cfg), sort_keys=False))
+    if not _same_config(_without_output_place(resolved), _without_output_place(current)):
+        return None
+    if not isinstance(kpis, dict) or kpis.get("interrupted") or "stopped" in kpis:
+        return None
+    return kpis
+
+
+def _same_config(recorded: Any, current: Any) -> bool:
+    """Every key the recorded run had has the same value now. Keys added to the config since
+    are not compared: a new key's default keeps the behaviour it had before (the demo's goldens
+    pin that), so a run made before the key existed is a run with its default."""
+    if isinstance(recorded, dict) and isinstance(current, dict):
+        return all(k in current and _same_config(v, current[k]) for k, v in recorded.items())
+    return bool(recorded == current)
+
+
+def _without_output_place(resolved: Any) -> Any:
+    """Where a run wrote and whether it drew a progress bar do not change what it did."""
+    if isinstance(resolved, dict) and isinstance(resolved.get("output"), dict):
+        out = {k: v for k, v in resolved["output"].items() if k not in ("dir", "progress")}
+        return {**resolved, "output": out}
+    return resolved
+
+
 def calibrate_fleet(
     config_path: Path | None,
     overrides: list[str],
@@ -66,7 +109,11 @@ def calibrate_fleet(
     def evaluate(n: int) -> FleetPoint:
         cfg: Config = load_config(config_path, [*overrides, "demand.prebooking_share=0", f"fleet.size={n}"])
         out = output / f"fleet_{n}"
-        k = run(cfg, out, progress=False, overwrite=True).kpis
+        k = finished_kpis(out, cfg)
+        if k is None:
+            k = run(cfg, out, progress=False, overwrite=True).kpis.to_dict()
+        else:
+            log.info("fleet %d: reusing the complete run in %s", n, out)
         od = k["by_kind"]["on_demand"]
         return FleetPoint(n, od["service_rate"] or 0.0, od["served"], od["requests"], out)
 
