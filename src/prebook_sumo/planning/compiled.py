@@ -4,7 +4,8 @@
 its stops and the batch's :class:`~prebook_sumo.planning.kernel.BatchLegs` into those
 arrays and the kernel's answer back into a schedule with its
 :func:`~prebook_sumo.planning.schedule.evaluate` result. Used by
-:mod:`prebook_sumo.planning.bundles` when it is given leg matrices.
+:mod:`prebook_sumo.planning.bundles` and :mod:`prebook_sumo.planning.best_order` when they are
+given leg matrices.
 """
 
 from __future__ import annotations
@@ -36,7 +37,7 @@ def _stop_table(
 ) -> tuple[Any, ...]:
     """The kernel's arguments for ``vehicle`` and a table of ``stops`` (all but the stop
     selection and the bound): positions and requests as integers, limits with
-    ``TIME_EPS`` as :class:`~prebook_sumo.planning.bundles._OrderSearch` holds them."""
+    ``TIME_EPS`` as :class:`~prebook_sumo.planning.best_order._OrderSearch` holds them."""
     index = legs.index
     rid_of: dict[RequestId, int] = {ob.request_id: k for k, ob in enumerate(vehicle.onboard)}
     ride = [ob.pickup_time for ob in vehicle.onboard]
@@ -82,7 +83,7 @@ def compiled_search(
     bound: float,
 ) -> list[int] | None:
     """``_OrderSearch(vehicle, stops, ...).run(bound)`` (see
-    :mod:`prebook_sumo.planning.bundles`) done by the compiled kernel: the best order
+    :mod:`prebook_sumo.planning.best_order`) done by the compiled kernel: the best order
     (stop indices), ``None`` if none beats ``bound``."""
     _, out = order_search(*_stop_table(vehicle, stops, trips, params, legs), bound)
     return _order_of(out)

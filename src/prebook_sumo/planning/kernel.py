@@ -1,6 +1,6 @@
 """The exact stop-order search compiled with numba, on integer ids and leg matrices.
 
-:class:`~prebook_sumo.planning.bundles._OrderSearch` is the reference: this module does
+:class:`~prebook_sumo.planning.best_order._OrderSearch` is the reference: this module does
 the same depth-first search, with the same visiting order, the same pruning tests and the
 same floating-point operations in the same order, so it finds the same order with the
 same cost bit for bit. What changes is the representation: positions are indices into

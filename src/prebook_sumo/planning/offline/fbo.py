@@ -260,8 +260,8 @@ class FboPlanner:
                 rest = path[fixed:]
                 if rest:
                     hint.add((key(rest[0]), k))
-                    for a, b in itertools.pairwise(rest):
-                        hint.add((key(b), key(a)))
+                    for prev, succ in itertools.pairwise(rest):
+                        hint.add((key(succ), key(prev)))
             self.last_stats.append(
                 WindowStats(j, len(window), len(edges), sol.status, t2 - t1, sol.objective, t1 - t0, dropped)
             )

@@ -33,7 +33,8 @@ import numpy as np
 
 from prebook_sumo.model import Position, RequestId, ServiceParams, TripSpec, VehicleState
 from prebook_sumo.network.oracle import NetworkOracle
-from prebook_sumo.planning.bundles import VIRTUAL_VEHICLE_ID, grow_bundles
+from prebook_sumo.planning.best_order import VIRTUAL_VEHICLE_ID
+from prebook_sumo.planning.bundles import grow_bundles
 from prebook_sumo.planning.offline.common import sort_key
 from prebook_sumo.planning.schedule import TIME_EPS, Schedule, evaluate
 
