@@ -63,7 +63,9 @@ from prebook_sumo.network.oracle import NetworkOracle
 from prebook_sumo.planning.bundles import EXACT_MAX_STOPS, MemoOracle, grow_bundles, shareable_pairs
 from prebook_sumo.planning.interfaces import BatchStats, OnlineDecision, OnlineProblem
 from prebook_sumo.planning.kernel import BatchLegs
-from prebook_sumo.planning.online.ilp import BACKENDS, AssignmentModel, Backend, Column, SolverOptions, solve
+from prebook_sumo.planning.online.ilp import solve
+from prebook_sumo.planning.online.ilp_backends import BACKENDS
+from prebook_sumo.planning.online.ilp_model import AssignmentModel, Backend, Column, SolverOptions
 from prebook_sumo.planning.schedule import TIME_EPS, Schedule, evaluate, stops_for
 
 log = logging.getLogger(__name__)
@@ -236,9 +238,11 @@ class AlonsoMoraAssigner:
             )
             current = batch.current[v.id]
             cur_plan = tuple(problem.plans.get(v.id, ()))
-            cur_cost = _current_cost(v, cur_plan, problem.trips, oracle, params)
-            if current in pool and round(pool[current][1].objective * COST_SCALE) <= cur_cost:
-                cur_cost = None  # the enumeration found the current bundle at least as cheaply
+            plan_cost = _current_cost(v, cur_plan, problem.trips, oracle, params)
+            # None: the enumeration found the current bundle at least as cheaply
+            cur_cost: int | None = plan_cost
+            if current in pool and round(pool[current][1].objective * COST_SCALE) <= plan_cost:
+                cur_cost = None
             for bundle, (sched, ev) in pool.items():
                 if bundle == current and cur_cost is None:
                     hint.append(len(columns))
