@@ -47,7 +47,8 @@ from prebook_sumo.data.demand import (
 from prebook_sumo.errors import DemandError
 from prebook_sumo.model import Position, Request, RequestId, RequestKind, TripSpec, VehicleId
 from prebook_sumo.network.calibration import SpeedCalibration, calibrate
-from prebook_sumo.network.oracle import SumoNetwork, TravelTimeFactors, read_travel_time_factors
+from prebook_sumo.network.factors import TravelTimeFactors, read_travel_time_factors
+from prebook_sumo.network.oracle import SumoNetwork
 from prebook_sumo.planning.schedule import make_trip
 from prebook_sumo.sumo.background import BackgroundTrips, load_background
 

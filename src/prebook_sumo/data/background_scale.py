@@ -139,7 +139,7 @@ def propose_scales(
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    from prebook_sumo.network.oracle import read_travel_time_factors
+    from prebook_sumo.network.factors import read_travel_time_factors
 
     ap = argparse.ArgumentParser(prog="python -m prebook_sumo.data.background_scale", description=__doc__)
     ap.add_argument("run_dir", type=Path, help="output folder of a run with background traffic")

@@ -15,8 +15,10 @@ by a travel-time factor of the time of day (a constant or an hourly table), or, 
 background traffic, replaced by SUMO's measured edge times (:meth:`SumoNetwork.set_live_edge_times`;
 the one mutable part of the oracle, changed by the co-simulation between batches).
 
-This module reads the net with sumolib only: no libsumo, so planners and their tests can
-use it without a running simulation.
+This module reads the net with sumolib only (through :mod:`prebook_sumo.network.edge_graph`,
+which also computes the shortest-time trees): no libsumo, so planners and their tests can
+use it without a running simulation. The hourly factors live in
+:mod:`prebook_sumo.network.factors` (re-exported here).
 """
 
 from __future__ import annotations
@@ -24,25 +26,40 @@ from __future__ import annotations
 import contextlib
 import math
 from collections.abc import Iterable, Iterator, Sequence
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Protocol
 
 import numpy as np
-import pandas as pd
 import scipy.sparse as sp
-import sumolib
 from scipy.sparse import csgraph
 
 from prebook_sumo.errors import NetworkError
 from prebook_sumo.model import EdgeId, Position
+from prebook_sumo.network.edge_graph import (
+    MINOR_LINK_PENALTY,
+    MINOR_LINK_STATES,
+    VEHICLE_CLASS,
+    Row,
+    edge_speed,
+    read_passenger_edges,
+    shortest_rows,
+    turn_arcs,
+)
+from prebook_sumo.network.factors import TravelTimeFactors, read_travel_time_factors
+from prebook_sumo.network.leg_matrices import leg_matrices
 
-VEHICLE_CLASS = "passenger"
+__all__ = [
+    "FULL_MATRIX_MAX_EDGES",
+    "MINOR_LINK_PENALTY",
+    "MINOR_LINK_STATES",
+    "VEHICLE_CLASS",
+    "NetworkOracle",
+    "SumoNetwork",
+    "TravelTimeFactors",
+    "read_travel_time_factors",
+]
+
 FULL_MATRIX_MAX_EDGES = 4000
-# SUMO's router adds this to minor links (--weights.minor-penalty), and its vehicles do
-# slow down there to yield; counting it brings our times to within ~3 % of SUMO's.
-MINOR_LINK_PENALTY = 1.5
-MINOR_LINK_STATES = frozenset("m=sw")
 
 
 class NetworkOracle(Protocol):
@@ -51,64 +68,6 @@ class NetworkOracle(Protocol):
     def travel_time(self, a: Position, b: Position, t: float = 0.0) -> float: ...
 
     def distance(self, a: Position, b: Position) -> float: ...
-
-
-@dataclass(frozen=True, slots=True)
-class TravelTimeFactors:
-    """Multiplier of free-flow travel times by hour of day.
-
-    ``hourly`` holds 24 factors (hour 0..23); times past 24 h wrap around. A constant
-    factor is 24 equal values.
-    """
-
-    hourly: tuple[float, ...]
-
-    @classmethod
-    def constant(cls, factor: float) -> TravelTimeFactors:
-        return cls((float(factor),) * 24)
-
-    def at(self, t: float) -> float:
-        return self.hourly[int(t // 3600) % 24]
-
-    @property
-    def daily_mean(self) -> float:
-        return sum(self.hourly) / len(self.hourly)
-
-
-def read_travel_time_factors(path: Path) -> TravelTimeFactors:
-    """Read an hourly factor table with columns ``simulation_time`` [s] and
-    ``travel_time_factor`` (the format of the TLC-derived tables shipped with the data)."""
-    try:
-        table = pd.read_csv(path)
-    except (OSError, ValueError) as exc:
-        raise NetworkError(f"travel-time factor file {path}: cannot be read ({exc})") from None
-    missing = {"simulation_time", "travel_time_factor"} - set(table.columns)
-    if missing:
-        raise NetworkError(
-            f"travel-time factor file {path}: missing column(s) {sorted(missing)}; "
-            "expected columns simulation_time [s] and travel_time_factor"
-        )
-    hours = (table["simulation_time"].astype(float) // 3600).astype(int) % 24
-    if sorted(hours) != list(range(24)):
-        raise NetworkError(
-            f"travel-time factor file {path}: needs exactly one row per hour 0..23 "
-            f"(simulation_time 0, 3600, ..., 82800), found hours {sorted(hours.tolist())}"
-        )
-    factors = dict(zip(hours, table["travel_time_factor"].astype(float), strict=True))
-    if any(not (f > 0 and math.isfinite(f)) for f in factors.values()):
-        raise NetworkError(f"travel-time factor file {path}: factors must be positive numbers")
-    return TravelTimeFactors(tuple(factors[h] for h in range(24)))
-
-
-@dataclass(frozen=True, slots=True)
-class _Row:
-    """Shortest-time tree from the end of one edge: time and distance to the end of
-    every edge along the fastest path, and the predecessor edge for routes."""
-
-    time: np.ndarray
-    dist: np.ndarray
-    pred: np.ndarray
-    var: np.ndarray | None = None  # variance of the time, only with learned spreads
 
 
 class SumoNetwork:
@@ -126,50 +85,21 @@ class SumoNetwork:
         leg_overhead: float = 0.0,
     ) -> None:
         net_file = Path(net_file)
-        if not net_file.is_file():
-            raise NetworkError(
-                f"network file {net_file} does not exist; set network.net_file to a SUMO "
-                ".net.xml (build one with `prebook-sumo build-net`)"
-            )
-        try:
-            net = sumolib.net.readNet(str(net_file), withInternal=True)
-        except Exception as exc:  # sumolib raises assorted XML/parse errors
-            raise NetworkError(f"network file {net_file} is not a readable SUMO net: {exc}") from None
+        net, edges = read_passenger_edges(net_file)
         self.net_file = net_file
         self.factors = factors or TravelTimeFactors.constant(1.0)
         self.leg_overhead = leg_overhead
-        edges = [
-            e for e in net.getEdges(withInternal=False) if e.getFunction() == "" and e.allows(VEHICLE_CLASS)
-        ]
-        if not edges:
-            raise NetworkError(f"network file {net_file} has no edges that passenger cars may use")
         self.edge_ids: tuple[EdgeId, ...] = tuple(e.getID() for e in edges)
         self.index = {eid: i for i, eid in enumerate(self.edge_ids)}
         self.length = np.array([e.getLength() for e in edges], dtype=np.float64)
-        self.speed = np.array([_edge_speed(e) for e in edges], dtype=np.float64)
+        self.speed = np.array([edge_speed(e) for e in edges], dtype=np.float64)
         self.free_time = self.length / self.speed
         self.edge_from_node = tuple(e.getFromNode().getID() for e in edges)
         self.edge_to_node = tuple(e.getToNode().getID() for e in edges)
         self.edge_to_signal = np.array([e.getToNode().getType() == "traffic_light" for e in edges])
         self.edge_shape_xy = tuple(e.getShape() for e in edges)
         rows, cols, times, dists = [], [], [], []
-        best: dict[tuple[int, int], tuple[float, float]] = {}
-        for i, e in enumerate(edges):
-            for target, conns in e.getOutgoing().items():
-                j = self.index.get(target.getID())
-                if j is None:
-                    continue
-                for conn in conns:
-                    if not (
-                        conn.getFromLane().allows(VEHICLE_CLASS) and conn.getToLane().allows(VEHICLE_CLASS)
-                    ):
-                        continue
-                    it, il = _internal_time_length(net, conn)
-                    if conn.getState() in MINOR_LINK_STATES:
-                        it += minor_link_penalty
-                    cand = (it + self.free_time[j], il + self.length[j])
-                    if (i, j) not in best or cand[0] < best[(i, j)][0]:
-                        best[(i, j)] = cand
+        best = turn_arcs(net, edges, self.index, self.free_time, self.length, minor_link_penalty)
         for (i, j), (t, d) in best.items():
             rows.append(i)
             cols.append(j)
@@ -208,7 +138,7 @@ class SumoNetwork:
                 f"largest strongly connected component (e.g. {', '.join(outside)}), so some trips would "
                 "be impossible; rebuild it with `prebook-sumo build-net`, which keeps only that component"
             )
-        self._rows: dict[int, _Row] = {}
+        self._rows: dict[int, Row] = {}
         self._loop: dict[int, tuple[float, float, int]] = {}
         if precompute is None:
             precompute = n <= FULL_MATRIX_MAX_EDGES
@@ -318,55 +248,9 @@ class SumoNetwork:
     def leg_matrices(self, positions: Sequence[Position]) -> tuple[np.ndarray, np.ndarray]:
         """Free-flow times and distances between all ``positions`` (rows: from), each
         entry computed with the same floating-point operations as
-        :meth:`free_flow_time` / :meth:`distance` (the compiled search relies on it)."""
-        e = np.array([self._idx(p.edge) for p in positions], dtype=np.int64)
-        x = np.array([p.offset for p in positions], dtype=np.float64)
-        n = len(positions)
-        speed, length, edge_time = self._run_speed[e], self.length[e], self.edge_time[e]
-        wait = self.edge_wait[e]
-        row_t = np.empty((n, n))
-        row_d = np.empty((n, n))
-        src_of: dict[int, list[int]] = {}
-        for k, i in enumerate(e.tolist()):
-            src_of.setdefault(i, []).append(k)
-        for i, ks in src_of.items():
-            row = self._row(i)
-            row_t[ks] = row.time[e].astype(np.float64)
-            row_d[ks] = row.dist[e].astype(np.float64)
-        same = e[:, None] == e[None, :]
-        backward = same & (x[None, :] < x[:, None])
-        for r in np.nonzero(backward.any(axis=1))[0].tolist():
-            lt, ld, _ = self._loop_of(int(e[r]))
-            row_t[r, backward[r]] = lt
-            row_d[r, backward[r]] = ld
-        rest_t = ((length - x) / speed + wait)[:, None]
-        rest_d = (length - x)[:, None]
-        time = rest_t + row_t - edge_time[None, :] + (x / speed)[None, :]
-        dist = rest_d + row_d - length[None, :] + x[None, :]
-        forward = same & ~backward
-        d_on = x[None, :] - x[:, None]
-        time[forward] = (d_on / speed[:, None])[forward]
-        dist[forward] = d_on[forward]
-        if self._spread():
-            time = time + self.z * np.sqrt(np.maximum(self._var_matrix(e, x, same, backward, forward), 0.0))
-        if not np.all(np.isfinite(time)):
-            raise NetworkError(f"some positions cannot reach each other in {self.net_file}")
-        return time, dist
-
-    def _var_matrix(
-        self, e: np.ndarray, x: np.ndarray, same: np.ndarray, backward: np.ndarray, forward: np.ndarray
-    ) -> np.ndarray:
-        """The variances of :meth:`leg_matrices`' times, as :meth:`_var_between` computes them."""
-        length, ev = self.length[e], self.edge_var[e]
-        row_v = np.empty((len(e), len(e)))
-        for k, i in enumerate(e.tolist()):
-            row_v[k] = self._row(i).var[e].astype(np.float64)  # type: ignore[index]
-        for r in np.nonzero(backward.any(axis=1))[0].tolist():
-            row_v[r, backward[r]] = self._loop_var(int(e[r]))
-        var = ((length - x) / length * ev)[:, None] + row_v - ev[None, :] + (x / length * ev)[None, :]
-        d_on = x[None, :] - x[:, None]
-        var[forward] = (d_on / length[:, None] * ev[:, None])[forward]
-        return var
+        :meth:`free_flow_time` / :meth:`distance` (the compiled search relies on it; see
+        :mod:`prebook_sumo.network.leg_matrices`)."""
+        return leg_matrices(self, positions)
 
     def route(self, a: Position, b: Position) -> list[EdgeId]:
         """Edges a vehicle at ``a`` drives to reach ``b``: from ``a.edge`` to ``b.edge``."""
@@ -482,7 +366,7 @@ class SumoNetwork:
             path.append(p)
         return path[::-1]
 
-    def _row(self, i: int) -> _Row:
+    def _row(self, i: int) -> Row:
         row = self._rows.get(i)
         if row is None:
             self._compute_rows(np.array([i]))
@@ -490,59 +374,5 @@ class SumoNetwork:
         return row
 
     def _compute_rows(self, sources: np.ndarray) -> None:
-        time, pred = csgraph.dijkstra(self._g_time, directed=True, indices=sources, return_predecessors=True)
-        n = len(self.edge_ids)
-        for k, src in enumerate(sources):
-            p = pred[k].astype(np.int64)
-            reach = p >= 0
-            step = np.zeros(n)
-            step[reach] = np.asarray(self._g_dist[p[reach], np.nonzero(reach)[0]]).ravel()
-            step[~reach & ~np.isfinite(time[k])] = np.inf
-            # float32 halves the cache of a big net (a row of 12k edges: 144 kB);
-            # its ~1e-7 relative error is far below SUMO's step of 1 s
-            var = None
-            if self._has_var:
-                step_v = np.where(reach, self.edge_var, 0.0)
-                var = _accumulate_along_tree(step_v, p).astype(np.float32)
-            self._rows[int(src)] = _Row(
-                time=time[k].astype(np.float32),
-                dist=_accumulate_along_tree(step, p).astype(np.float32),
-                pred=p.astype(np.int32),
-                var=var,
-            )
-
-
-def _accumulate_along_tree(step: np.ndarray, pred: np.ndarray) -> np.ndarray:
-    """Distance from the tree root to every node along the tree, by pointer jumping
-    (O(n log depth), vectorised) instead of a Python walk per node.
-
-    Invariant: ``dist[j]`` is the distance from ``anc[j]`` to ``j``; roots and unreachable
-    nodes point to themselves.
-    """
-    idx = np.arange(len(step))
-    anc = np.where(pred >= 0, pred, idx)
-    dist = step.copy()
-    while np.any(anc != anc[anc]):
-        dist = dist + np.where(anc != idx, dist[anc], 0.0)
-        anc = anc[anc]
-    return dist
-
-
-def _edge_speed(edge: object) -> float:
-    lanes = edge.getLanes()  # type: ignore[attr-defined]
-    return max(lane.getSpeed() for lane in lanes)
-
-
-def _internal_time_length(net: object, conn: object) -> tuple[float, float]:
-    """Time and length of the junction-internal lanes a connection drives through."""
-    t = d = 0.0
-    via = conn.getViaLaneID()  # type: ignore[attr-defined]
-    seen = 0
-    while via and seen < 8:
-        lane = net.getLane(via)  # type: ignore[attr-defined]
-        t += lane.getLength() / lane.getSpeed()
-        d += lane.getLength()
-        nxt = [c.getViaLaneID() for c in lane.getOutgoing() if c.getViaLaneID()]
-        via = nxt[0] if nxt else ""
-        seen += 1
-    return t, d
+        var = self.edge_var if self._has_var else None
+        self._rows.update(shortest_rows(self._g_time, self._g_dist, sources, var))

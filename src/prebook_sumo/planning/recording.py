@@ -34,7 +34,7 @@ from prebook_sumo.model import (
     TripSpec,
     VehicleState,
 )
-from prebook_sumo.network.oracle import TravelTimeFactors
+from prebook_sumo.network.factors import TravelTimeFactors
 from prebook_sumo.planning.interfaces import OnlineProblem
 
 MAX_NEW = 4
