@@ -6,10 +6,10 @@ same floating-point operations in the same order, so it finds the same order wit
 same cost bit for bit. What changes is the representation: positions are indices into
 the travel-time and distance matrices of one planning batch (:class:`BatchLegs`),
 requests are small integers, the set of remaining stops is a bit mask plus a copy of
-the slot layout CPython gives the reference's frozenset (it fixes the order of a sum, see
-below), and the ride starts are an array (NaN: not on board). If a future CPython lays
-out sets differently, ``tests/test_kernel.py`` says so (it checks the emulation against
-the running interpreter).
+the slot layout CPython gives the reference's frozenset (it fixes the order of a sum;
+emulated in :mod:`prebook_sumo.planning.set_layout`), and the ride starts are an array
+(NaN: not on board). If a future CPython lays out sets differently,
+``tests/test_kernel.py`` says so (it checks the emulation against the running interpreter).
 
 Travel times follow :class:`~prebook_sumo.network.oracle.SumoNetwork`'s rule: 0 between
 equal positions, else free-flow time times the factor of the departure hour plus the leg
@@ -31,133 +31,12 @@ import numpy as np
 from numba import njit
 
 from prebook_sumo.model import Position, Stop, TripSpec, VehicleState
+from prebook_sumo.planning.set_layout import TABLE, set_difference, set_layout, set_range
+
+__all__ = ["MAX_STOPS", "BatchLegs", "order_search", "order_search_sel", "set_layout"]
 
 MAX_STOPS = 62
 """Stop sets larger than this (a bit mask of int64) use the Python search."""
-
-EMPTY, DUMMY = -1, -2
-TABLE = 256
-"""Slots of an emulated set table: enough for :data:`MAX_STOPS` small ints."""
-
-
-# -- CPython's set layout for small ints ------------------------------------------------
-# The reference sums its lower bound over `for j in remaining`, a frozenset of stop
-# indices built as frozenset(range(n)) and shrunk by `remaining - {j}`. Floating-point
-# sums depend on their order, and CPython iterates a set in table-slot order, which for
-# more than 8 stops is not ascending. To give bit-identical bounds the kernel keeps each
-# frame's set as CPython lays it out (Objects/setobject.c: hash(i) = i, linear probing of
-# 9 slots, perturbation shift 5, growth at 3/5 fill, set_difference copying sets of 8+
-# entries and rebuilding smaller ones); tests check it against the running interpreter.
-
-
-@njit(cache=True)
-def _insert_clean(table: np.ndarray, mask: int, key: int) -> None:
-    perturb = key
-    i = key & mask
-    while True:
-        if table[i] == EMPTY:
-            table[i] = key
-            return
-        if i + 9 <= mask:
-            for k in range(1, 10):
-                if table[i + k] == EMPTY:
-                    table[i + k] = key
-                    return
-        perturb >>= 5
-        i = (i * 5 + 1 + perturb) & mask
-
-
-@njit(cache=True)
-def _resize(table: np.ndarray, mask: int, minused: int) -> int:
-    """Rehash into the smallest power-of-two table larger than ``minused``; new mask."""
-    size = 8
-    while size <= minused:
-        size <<= 1
-    old = table[: mask + 1].copy()
-    table[:size] = EMPTY
-    for k in range(mask + 1):
-        if old[k] >= 0:
-            _insert_clean(table, size - 1, old[k])
-    return size - 1
-
-
-@njit(cache=True)
-def _add(table: np.ndarray, state: np.ndarray, key: int) -> None:
-    """``set_add_entry`` into a table without dummies; ``state`` = [mask, fill, used]."""
-    mask = state[0]
-    perturb = key
-    i = key & mask
-    while True:
-        probes = 9 if i + 9 <= mask else 0
-        for e in range(i, i + probes + 1):
-            if table[e] == EMPTY:
-                table[e] = key
-                state[1] += 1
-                state[2] += 1
-                if state[1] * 5 >= mask * 3:
-                    state[0] = _resize(table, mask, state[2] * 4)
-                    state[1] = state[2]
-                return
-        perturb >>= 5
-        i = (i * 5 + 1 + perturb) & mask
-
-
-@njit(cache=True)
-def _set_range(table: np.ndarray, state: np.ndarray, n: int) -> None:
-    """``frozenset(range(n))``."""
-    state[0], state[1], state[2] = 7, 0, 0
-    table[:8] = EMPTY
-    for key in range(n):
-        _add(table, state, key)
-
-
-@njit(cache=True)
-def _set_difference(
-    src: np.ndarray, s_state: np.ndarray, j: int, dst: np.ndarray, d_state: np.ndarray
-) -> None:
-    """``dst = src - {j}`` (``j`` in ``src``) with CPython's resulting layout."""
-    s_mask, s_fill, used = s_state[0], s_state[1], s_state[2]
-    if (used >> 2) > 1:  # set_copy_and_difference
-        d_mask = 7
-        if used * 5 >= d_mask * 3:
-            size = 8
-            while size <= used * 2:
-                size <<= 1
-            d_mask = size - 1
-        if d_mask == s_mask and s_fill == used:
-            dst[: d_mask + 1] = src[: d_mask + 1]
-        else:
-            dst[: d_mask + 1] = EMPTY
-            for k in range(s_mask + 1):
-                if src[k] >= 0:
-                    _insert_clean(dst, d_mask, src[k])
-        for k in range(d_mask + 1):
-            if dst[k] == j:
-                dst[k] = DUMMY
-                break
-        d_state[0], d_state[1], d_state[2] = d_mask, used, used - 1
-    else:
-        d_state[0], d_state[1], d_state[2] = 7, 0, 0
-        dst[:8] = EMPTY
-        for k in range(s_mask + 1):
-            key = src[k]
-            if key >= 0 and key != j:
-                _add(dst, d_state, key)
-
-
-@njit(cache=True)
-def set_layout(n: int, removed: np.ndarray) -> np.ndarray:
-    """Iteration order of ``frozenset(range(n))`` after ``- {j}`` for each ``j`` of
-    ``removed`` in turn (for the tests that pin the emulation to the interpreter)."""
-    tables = np.empty((2, TABLE), dtype=np.int64)
-    states = np.zeros((2, 3), dtype=np.int64)
-    _set_range(tables[0], states[0], n)
-    cur = 0
-    for j in removed:
-        _set_difference(tables[cur], states[cur], j, tables[1 - cur], states[1 - cur])
-        cur = 1 - cur
-    t = tables[cur][: states[cur][0] + 1]
-    return t[t >= 0]
 
 
 @dataclass(frozen=True)
@@ -266,7 +145,7 @@ def order_search(
     f_non = np.zeros(depth_max, dtype=np.int64)
     f_tab = np.empty((depth_max, TABLE), dtype=np.int64)
     f_state = np.zeros((depth_max, 3), dtype=np.int64)
-    _set_range(f_tab[0], f_state[0], n)
+    set_range(f_tab[0], f_state[0], n)
     k_arr = np.empty((depth_max, max(n, 1)))
     k_j = np.empty((depth_max, max(n, 1)), dtype=np.int64)
     order = np.empty(max(n, 1), dtype=np.int64)
@@ -383,7 +262,7 @@ def order_search(
         f_dist[d + 1] = f_dist[d] + dist_m[f_pos[d], p]
         f_late[d + 1] = late
         f_rem[d + 1] = f_rem[d] & ~(np.int64(1) << i)
-        _set_difference(f_tab[d], f_state[d], i, f_tab[d + 1], f_state[d + 1])
+        set_difference(f_tab[d], f_state[d], i, f_tab[d + 1], f_state[d + 1])
         d += 1
         entering = True
     return best_cost, best_order
