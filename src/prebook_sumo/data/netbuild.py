@@ -38,18 +38,17 @@ from collections.abc import Sequence
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
-import numpy as np
-import scipy.sparse as sp
 import sumolib
-from scipy.sparse import csgraph
 
 from prebook_sumo.data import signals as tls
 from prebook_sumo.data.matsim import matsim_to_plain
+from prebook_sumo.data.net_check import VEHICLE_CLASS, ComponentStats, check_net, component_stats
 from prebook_sumo.data.net_sources import SourceKind, check_osm, download_place, existing_source, guess_kind
 from prebook_sumo.data.osm_pbf import is_pbf, pbf_to_osm_xml
 from prebook_sumo.errors import NetworkError
 
-VEHICLE_CLASS = "passenger"
+__all__ = ["COMMON_OPTIONS", "ComponentStats", "Manifest", "SourceKind", "build_net", "check_net"]
+
 MAX_SCC_PASSES = 4
 
 # Options shared by every source.
@@ -236,7 +235,7 @@ def build_net(
     first = ["netconvert", *inputs, *options, *COMMON_OPTIONS, *extra_options, "--output-file", str(raw)]
     commands = [first]
     _netconvert(first, src_path or Path(str(source)), log, verbose)
-    stats = _component_stats(raw)
+    stats = component_stats(raw)
     if stats.n_edges == 0:
         raise NetworkError(
             f"{source}: netconvert produced no road a passenger car may use; check that the file "
@@ -267,7 +266,7 @@ def build_net(
         commands.append(cmd)
         _netconvert(cmd, current, log, verbose)
         current = nxt
-        stats = _component_stats(current)
+        stats = component_stats(current)
     if stats.outside:
         raise NetworkError(
             f"{source}: the passenger network still has {stats.n_components} strongly connected parts "
@@ -295,7 +294,7 @@ def build_net(
     return manifest
 
 
-# -- netconvert and checks -----------------------------------------------------------
+# -- netconvert and the manifest ---------------------------------------------------
 
 
 def _netconvert(cmd: list[str], source: Path, log: list[str], verbose: bool) -> None:
@@ -313,50 +312,6 @@ def _netconvert(cmd: list[str], source: Path, log: list[str], verbose: bool) -> 
             + " | ".join(errors[-5:])
             + "; check the input file (the full command and log are above)"
         )
-
-
-@dataclass(frozen=True)
-class ComponentStats:
-    """Strong connectivity of a net's passenger edge graph (turn-aware). ``outside``: the
-    edges to remove (not in the largest component, or not for passenger cars)."""
-
-    n_edges: int
-    n_components: int
-    largest: int
-    outside: list[str]
-
-
-def _component_stats(net_file: Path) -> ComponentStats:
-    """Strongly connected components of the passenger edges, joined by connections
-    whose lanes allow passenger cars (the graph :class:`~prebook_sumo.network.oracle.SumoNetwork`
-    routes on). ``outside``: all non-internal edges not in the largest component."""
-    net = sumolib.net.readNet(str(net_file), withInternal=False)
-    all_edges = [e for e in net.getEdges(withInternal=False) if e.getFunction() != "internal"]
-    edges = [e for e in all_edges if e.getFunction() == "" and e.allows(VEHICLE_CLASS)]
-    index = {e.getID(): i for i, e in enumerate(edges)}
-    rows, cols = [], []
-    for i, e in enumerate(edges):
-        for target, conns in e.getOutgoing().items():
-            j = index.get(target.getID())
-            if j is not None and any(
-                c.getFromLane().allows(VEHICLE_CLASS) and c.getToLane().allows(VEHICLE_CLASS) for c in conns
-            ):
-                rows.append(i)
-                cols.append(j)
-    n = len(edges)
-    if n == 0:
-        return ComponentStats(0, 0, 0, [e.getID() for e in all_edges])
-    graph = sp.csr_matrix((np.ones(len(rows)), (rows, cols)), shape=(n, n))
-    n_comp, labels = csgraph.connected_components(graph, directed=True, connection="strong")
-    big = int(np.argmax(np.bincount(labels)))
-    keep = {edges[i].getID() for i in np.nonzero(labels == big)[0]}
-    outside = [e.getID() for e in all_edges if e.getID() not in keep]
-    return ComponentStats(n, int(n_comp), len(keep), outside)
-
-
-def check_net(net_file: Path) -> ComponentStats:
-    """Strong-connectivity check of a built net (``n_components == 1`` when usable)."""
-    return _component_stats(Path(net_file))
 
 
 def _manifest(
