@@ -48,3 +48,7 @@ class OutputError(PrebookSumoError):
 
 class RunFolderError(PrebookSumoError):
     """A run folder given to a reader (audit, compare, report) is unfinished or damaged."""
+
+
+class CheckpointError(PrebookSumoError):
+    """A run folder cannot be resumed: no checkpoint, a complete run, a damaged checkpoint."""

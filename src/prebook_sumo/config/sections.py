@@ -225,6 +225,13 @@ class OutputConfig:
         "geo-referenced nets) next to the CSV files",
     )
     progress: bool = _f(True, "show a progress bar over simulated time")
+    checkpoint_every: float = _f(
+        0.0,
+        "save a checkpoint (SUMO's state and the operator's) into the run folder's checkpoint/ every "
+        "this many simulated seconds, from which `prebook-sumo resume RUN_DIR` continues a stopped "
+        "run [s]; 0 = off",
+        **_range(0, WEEK),
+    )
 
 
 EMISSION_CLASS = r"(HBEFA2|HBEFA3|HBEFA4|PHEMlight|PHEMlight5)/[A-Za-z0-9_.-]+|Energy(/default)?|MMPEVEM|Zero"

@@ -150,6 +150,48 @@ def run_folder(
     _mark_quietly(out, RunState.COMPLETE, None)
 
 
+@contextmanager
+def resumed_folder(run_dir: Path, *, command: str = "resume") -> Iterator[Path]:
+    """Mark a stopped run's folder ``running`` again for its resumption, then ``complete``
+    or ``stopped`` as :func:`run_folder` does. A complete run, or one whose process still
+    runs, is refused (:class:`RunFolderError`)."""
+    out = Path(run_dir).expanduser().resolve()
+    marker = read_marker(out) or {}
+    if marker.get("status") == RunState.COMPLETE:
+        raise RunFolderError(f"{run_dir} holds a complete run: there is nothing to resume")
+    pid = marker.get("pid")
+    if (
+        marker.get("status") == RunState.RUNNING
+        and isinstance(pid, int)
+        and pid != os.getpid()
+        and _alive(pid)
+    ):
+        raise RunFolderError(f"{run_dir} is marked running by process {pid}, which still runs: stop it first")
+    try:
+        write_marker(out, RunState.RUNNING, command=command)
+    except OSError as exc:
+        raise OutputError(f"run folder {run_dir} cannot be written: {exc.strerror or exc}") from None
+    try:
+        yield out
+    except KeyboardInterrupt:
+        _mark_quietly(out, RunState.STOPPED, "interrupted (Ctrl-C or SIGTERM)")
+        raise
+    except BaseException as exc:
+        _mark_quietly(out, RunState.STOPPED, f"{type(exc).__name__}: {exc}".strip())
+        raise
+    _mark_quietly(out, RunState.COMPLETE, None)
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:  # someone else's process
+        return True
+    return True
+
+
 def _mark_quietly(out: Path, state: RunState, reason: str | None) -> None:
     try:
         write_marker(out, state, reason=reason)

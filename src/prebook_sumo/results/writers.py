@@ -77,6 +77,7 @@ STOP_COLUMNS = (
 
 REQUEST_LOG_COLUMNS = ("time", "id", "status", "vehicle", "pickup_arrival")
 REQUEST_LOG = "request_log.csv"
+STOP_LOG = "vehicle_stops.csv"
 
 
 def request_row(rec: RequestRecord, params: ServiceParams) -> dict[str, Any]:
@@ -193,22 +194,30 @@ class RunFiles:
     time spent writing (for ``benchmarks/bench_day.py``).
     """
 
-    def __init__(self, output_dir: Path, cfg: Config, params: ServiceParams) -> None:
+    def __init__(self, output_dir: Path, cfg: Config, params: ServiceParams, *, append: bool = False) -> None:
+        """``append``: continue the logs already in the folder (a resumed run; see
+        :mod:`prebook_sumo.simulation.resume`) instead of starting them."""
         self.dir = Path(output_dir)
         self.dir.mkdir(parents=True, exist_ok=True)
         self.cfg = cfg
         self.params = params
         (self.dir / "config.resolved.yaml").write_text(yaml.safe_dump(config_to_dict(cfg), sort_keys=False))
-        self._stops_fh = self._open_log("vehicle_stops.csv", STOP_COLUMNS)
-        self._requests_fh = self._open_log(REQUEST_LOG, REQUEST_LOG_COLUMNS)
+        self._stops_fh = self._open_log(STOP_LOG, STOP_COLUMNS, append)
+        self._requests_fh = self._open_log(REQUEST_LOG, REQUEST_LOG_COLUMNS, append)
         self._stops = csv.writer(self._stops_fh)
         self._requests = csv.writer(self._requests_fh)
         self.io_seconds = 0.0
 
-    def _open_log(self, name: str, columns: Sequence[str]) -> IO[str]:
-        fh = (self.dir / name).open("w", newline="", buffering=1)
-        csv.writer(fh).writerow(columns)
+    def _open_log(self, name: str, columns: Sequence[str], append: bool) -> IO[str]:
+        fh = (self.dir / name).open("a" if append else "w", newline="", buffering=1)
+        if not append:
+            csv.writer(fh).writerow(columns)
         return fh
+
+    def log_sizes(self) -> dict[str, int]:
+        """The bytes written so far to each append-only log (all of them on disk: the logs
+        are line-buffered)."""
+        return {STOP_LOG: self._stops_fh.tell(), REQUEST_LOG: self._requests_fh.tell()}
 
     def add_stop(self, s: StopEvent) -> None:
         t0 = time.perf_counter()

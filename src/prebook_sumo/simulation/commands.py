@@ -109,14 +109,21 @@ def _around_the_block(start: Position, to: Position, network: SumoNetwork) -> li
 
 
 def open_session(
-    cfg: Config, output_dir: Path, background: BackgroundDemand | None, *, gui: bool
+    cfg: Config,
+    output_dir: Path,
+    background: BackgroundDemand | None,
+    *,
+    gui: bool,
+    load_state: Path | None = None,
+    begin: float | None = None,
 ) -> SumoSession:
-    """The SUMO session of a run (not started yet)."""
+    """The SUMO session of a run (not started yet); resumed: from the state ``load_state``
+    saved at ``begin``."""
     sim = cfg.simulation
     return SumoSession(
         cfg.network.net_file,
         output_dir,
-        begin=sim.start,
+        begin=sim.start if begin is None else begin,
         step_length=sim.step_length,
         seed=sim.seed,
         edgedata_period=cfg.output.edgedata_period,
@@ -125,6 +132,7 @@ def open_session(
         scale=background.scale if background else 1.0,
         emission_class=cfg.emissions.fleet_class if cfg.emissions.enabled else None,
         gui=gui,
+        load_state=load_state,
     )
 
 

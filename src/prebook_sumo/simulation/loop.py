@@ -28,7 +28,7 @@ import pandas as pd
 from tqdm import tqdm
 
 from prebook_sumo.config import Config
-from prebook_sumo.errors import PrebookSumoError, RunFolderError, RunStopped, SimulationError
+from prebook_sumo.errors import PrebookSumoError, RunStopped, SimulationError
 from prebook_sumo.model import (
     RequestId,
     StopEvent,
@@ -39,17 +39,11 @@ from prebook_sumo.planning.operator import Operator
 from prebook_sumo.results.emissions import emission_section
 from prebook_sumo.results.repositionings import REPOSITIONINGS_FILE, write_repositionings
 from prebook_sumo.results.run_dir import config_inputs, run_folder
-from prebook_sumo.results.run_files import tripinfo_lengths
 from prebook_sumo.results.tables import write_parquet_tables
 from prebook_sumo.results.writers import RunFiles, StopReason, requests_frame, stops_frame
 from prebook_sumo.scenario import Scenario
-from prebook_sumo.simulation.commands import (
-    current_position,
-    end_state,
-    final_odometers,
-    insert_fleet,
-    open_session,
-)
+from prebook_sumo.simulation.checkpoint import Schedule, discard_checkpoints, save_checkpoint
+from prebook_sumo.simulation.commands import current_position, final_odometers, insert_fleet, open_session
 from prebook_sumo.simulation.dispatch import Dispatch
 from prebook_sumo.simulation.fleet import Vehicle
 from prebook_sumo.simulation.interrupts import at_step_boundaries
@@ -58,9 +52,10 @@ from prebook_sumo.simulation.record import (
     Agenda,
     Counters,
     RunResult,
-    background_section,
+    extra_kpis,
     fleet_frame,
     one_line,
+    tripinfo_odometers,
 )
 from prebook_sumo.simulation.service import StopService
 from prebook_sumo.simulation.times import TimesUpdater, times_updater
@@ -119,6 +114,8 @@ class CoSimulation:
         # traffic in tests (see prebook_sumo.sumo.faults); they must not change our state
         self.step_hooks: list[Callable[[float], None]] = list(on_step)
         self.lost_vehicles: dict[VehicleId, float] = {}  # removed by SUMO: vehicle → time
+        # output.checkpoint_every: see prebook_sumo.simulation.checkpoint (and resume)
+        self.checkpoints = Schedule(cfg.simulation.start, cfg.output.checkpoint_every)
 
     # -- the story of a run ------------------------------------------------------------
     def run(self, until: float | None = None) -> float:
@@ -137,6 +134,8 @@ class CoSimulation:
             while not self.done and (until is None or self.t < until):
                 self._step()
                 check()
+                if self.checkpoints.due(self.t) and not self.done:
+                    save_checkpoint(self)
         return self.t
 
     def _step(self) -> float:
@@ -171,7 +170,7 @@ class CoSimulation:
     def _start(self) -> float:
         if self.session is not None:
             return self.t
-        cfg, sim = self.cfg, self.cfg.simulation
+        cfg = self.cfg
         calibration = self.scenario.speed_calibration(progress=self.progress)
         self.files = RunFiles(self.output_dir, cfg, self.params)
         self.ledger = Ledger(self.trips.values(), sink=self.files.add_request_event)
@@ -209,9 +208,15 @@ class CoSimulation:
         )
         self.dispatch.prebook(self.t)
         self.agenda.begin(self.t)
-        if self.progress:
-            self._bar = tqdm(total=sim.end + sim.drain - sim.start, unit="sim s", mininterval=1.0)
+        self.show_progress_from(self.t)
         return self.t
+
+    def show_progress_from(self, t: float) -> None:
+        """The progress bar (if shown), from simulation time ``t`` on."""
+        if self.progress:
+            sim = self.cfg.simulation
+            self._bar = tqdm(total=sim.end + sim.drain - sim.start, unit="sim s", mininterval=1.0)
+            self._show_progress(t)
 
     def _sumo_step(self) -> float:
         s0 = time.perf_counter()
@@ -249,11 +254,11 @@ class CoSimulation:
         if self.service is not None:
             self.service.flush()  # services still in progress at the end
         odometers = final_odometers(self.session, self.vehicles)
-        extra = self._extra_kpis()
+        extra = extra_kpis(self.times, self.scenario, self.lost_vehicles, self.background, self.session)
         self.close()
         extra |= emission_section(self.cfg, self.output_dir)  # SUMO writes them when it closes
         unread = (set(self.vehicles) | set(self.lost_vehicles)) - odometers.keys()
-        odometers |= self._tripinfo_odometers(unread)
+        odometers |= tripinfo_odometers(self.output_dir, unread)
         kpis, requests, stops = self.files.write(
             records=list(self.ledger),
             stops=self.stops,
@@ -341,33 +346,6 @@ class CoSimulation:
         if self.progress:  # this can take minutes on a big day: say what is going on
             print(text, file=sys.stderr, flush=True)
 
-    def _extra_kpis(self) -> dict[str, Any]:
-        out = self.times.kpis() if self.times is not None else {}
-        dem = self.cfg.demand
-        if self.scenario.demand is not None and (
-            dem.source == "file" or dem.sample_share < 1 or dem.seed is not None
-        ):  # what was loaded, sampled, left outside the window (synthetic runs: nothing to say)
-            out["demand"] = self.scenario.demand.to_json()
-        if self.lost_vehicles:  # vehicle → the time SUMO removed it
-            out["lost_vehicles"] = dict(self.lost_vehicles)
-        if self.background is not None:
-            out["background_demand"] = background_section(self.background, *end_state(self.session))
-        return out
-
-    def _tripinfo_odometers(self, unread: set[VehicleId]) -> dict[VehicleId, float]:
-        """The km of fleet vehicles SUMO did not list at the end, from its tripinfo (written
-        when it closes): those SUMO removed, and one in the middle of a teleport when the run
-        was stopped (seen after a SIGTERM on the demo: SUMO counted it running, but not in
-        its vehicle list)."""
-        tripinfo = self.output_dir / "tripinfo.xml"
-        if not unread or not tripinfo.is_file():
-            return {}
-        try:
-            return tripinfo_lengths(tripinfo, unread)
-        except RunFolderError as exc:  # SUMO died before closing it: those km stay unknown
-            log.warning("km of vehicles SUMO did not list at the end unknown: %s", exc)
-            return {}
-
     def _svc(self) -> StopService:
         if self.service is None:
             raise SimulationError("the run has not started")
@@ -401,4 +379,7 @@ def run(
         CoSimulation(cfg, out, progress=progress, gui=gui) as sim,
     ):
         sim.run()
-        return sim.finish()
+        result = sim.finish()
+        if result.stopped is None:
+            discard_checkpoints(out)
+        return result

@@ -6,21 +6,31 @@ story of a step.
 
 from __future__ import annotations
 
+import logging
 import math
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import pandas as pd
 
 from prebook_sumo.config import OperatorConfig
-from prebook_sumo.errors import PrebookSumoError
-from prebook_sumo.model import Position, RequestId, RequestKind, StopEvent, TripSpec
+from prebook_sumo.errors import PrebookSumoError, RunFolderError
+from prebook_sumo.model import Position, RequestId, RequestKind, StopEvent, TripSpec, VehicleId
 from prebook_sumo.results.kpi_types import Kpis
+from prebook_sumo.results.run_files import tripinfo_lengths
 from prebook_sumo.results.writers import RunStats, StopReason
+from prebook_sumo.simulation.commands import end_state
 from prebook_sumo.simulation.fleet import Vehicle
 from prebook_sumo.sumo.background import BackgroundDemand
+from prebook_sumo.sumo.session import SumoSession
+
+if TYPE_CHECKING:
+    from prebook_sumo.scenario import Scenario
+    from prebook_sumo.simulation.times import TimesUpdater
+
+log = logging.getLogger(__name__)
 
 
 @dataclass(frozen=True)
@@ -168,3 +178,40 @@ def one_line(exc: BaseException) -> str:
     """An error as one line: its message (with its type, unless it is a user error)."""
     text = " ".join(str(exc).split()) or type(exc).__name__
     return text if isinstance(exc, PrebookSumoError) else f"{type(exc).__name__}: {text}"
+
+
+def extra_kpis(
+    times: TimesUpdater | None,
+    scenario: Scenario,
+    lost_vehicles: Mapping[VehicleId, float],
+    background: BackgroundDemand | None,
+    session: SumoSession | None,
+) -> dict[str, Any]:
+    """The sections of ``kpis.json`` besides the tables: travel-time updates, the demand
+    loaded, vehicles SUMO removed, the background demand."""
+    out = times.kpis() if times is not None else {}
+    dem = scenario.cfg.demand
+    if scenario.demand is not None and (
+        dem.source == "file" or dem.sample_share < 1 or dem.seed is not None
+    ):  # what was loaded, sampled, left outside the window (synthetic runs: nothing to say)
+        out["demand"] = scenario.demand.to_json()
+    if lost_vehicles:  # vehicle → the time SUMO removed it
+        out["lost_vehicles"] = dict(lost_vehicles)
+    if background is not None:
+        out["background_demand"] = background_section(background, *end_state(session))
+    return out
+
+
+def tripinfo_odometers(output_dir: Path, unread: set[VehicleId]) -> dict[VehicleId, float]:
+    """The km of fleet vehicles SUMO did not list at the end, from its tripinfo (written
+    when it closes): those SUMO removed, and one in the middle of a teleport when the run
+    was stopped (seen after a SIGTERM on the demo: SUMO counted it running, but not in
+    its vehicle list)."""
+    tripinfo = output_dir / "tripinfo.xml"
+    if not unread or not tripinfo.is_file():
+        return {}
+    try:
+        return tripinfo_lengths(tripinfo, unread)
+    except RunFolderError as exc:  # SUMO died before closing it: those km stay unknown
+        log.warning("km of vehicles SUMO did not list at the end unknown: %s", exc)
+        return {}

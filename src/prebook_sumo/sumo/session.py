@@ -14,24 +14,19 @@ its route (where SUMO would remove it).
 
 from __future__ import annotations
 
-import gzip
-import importlib
 import logging
 import os
-import re
 import shutil
 from collections.abc import Collection, Iterable
 from dataclasses import dataclass
 from pathlib import Path
-from types import ModuleType
-from typing import Any, Self
 
 from prebook_sumo.errors import SimulationError
+from prebook_sumo.sumo.process import FLEET_VCLASS, SumoProcess, net_is_geo, run_output_options
 
 log = logging.getLogger(__name__)
 
 FLEET_VTYPE = "fleet"
-FLEET_VCLASS = "passenger"
 # edgeData of all vehicles and of the fleet alone: gzip (SUMO compresses any output whose
 # name ends in .gz; a Manhattan day is ~300 MB of XML each, ~10x less compressed). Readers
 # also accept the uncompressed .xml of older run folders (results.run_files.run_xml).
@@ -45,6 +40,9 @@ STOP_LENGTH = 8.0  # parking stop area before the stop position [m]
 PARKING = 1  # stop flag
 DECEL = 4.5  # m/s^2 of the fleet vType, used to find a point the vehicle can still brake for
 FCD_FILE = "fcd_fleet.xml.gz"  # fleet-only FCD (output.fcd_period > 0)
+# options every session starts with: a state saved then keeps the RNGs and exact values
+# (see prebook_sumo.sumo.state); they change nothing else
+STATE_OPTIONS = ("--save-state.rng", "true", "--save-state.precision", "17")
 
 
 @dataclass(frozen=True, slots=True)
@@ -63,119 +61,6 @@ class SumoState:
 class StopPlacement:
     edge: str
     offset: float
-
-
-def net_is_geo(net_file: Path) -> bool:
-    """Whether a SUMO net is geo-referenced (its ``<location>`` has a projection), read
-    from the file's head without loading the net."""
-    opener = gzip.open if str(net_file).endswith(".gz") else open
-    with opener(net_file, "rt", encoding="utf-8", errors="replace") as fh:
-        head = fh.read(1 << 16)
-    m = re.search(r'<location[^>]*projParameter="([^"]*)"', head)
-    return m is not None and m.group(1).strip() not in ("", "!")
-
-
-def run_output_options(output_dir: Path) -> list[str]:
-    """SUMO options every run here shares: tripinfo (with vehicles still driving at the
-    end), the log file, quiet steps, collisions warned, not fatal."""
-    return [
-        "--tripinfo-output", str(output_dir / "tripinfo.xml"),
-        "--tripinfo-output.write-unfinished", "true",
-        "--device.fcd.probability", "0",
-        "--no-step-log", "true",
-        "--log", str(output_dir / "sumo.log"),
-        "--collision.action", "warn",
-    ]  # fmt: skip
-
-
-class SumoProcess:
-    """The lifecycle every SUMO run here shares: ``start`` → ``step`` → ``close``.
-
-    Subclasses build the command line in :meth:`_command`; ``close`` is safe to call
-    twice and the object is a context manager.
-    """
-
-    output_dir: Path
-    gui: bool = False
-
-    def __init__(self) -> None:
-        self._api: Any = None
-        self._closed = False
-        self._stop_lanes: dict[str, int] = {}
-
-    def _command(self) -> list[str]:
-        raise NotImplementedError
-
-    def start(self) -> Self:
-        if self._api is not None:
-            raise SimulationError("SUMO session already started")
-        self.output_dir.mkdir(parents=True, exist_ok=True)
-        cmd = self._command()
-        # the backend is chosen per session (libsumo headless, traci for sumo-gui)
-        api: ModuleType = importlib.import_module("traci" if self.gui else "libsumo")
-        try:
-            api.start(cmd)
-        except Exception as exc:  # libsumo raises its own exception type on bad input
-            log_file = self.output_dir / "sumo.log"
-            raise SimulationError(f"SUMO could not start ({exc}); see {log_file}") from None
-        self._api = api
-        return self
-
-    def close(self) -> None:
-        if self._api is not None and not self._closed:
-            try:
-                self._api.close()
-            finally:
-                self._closed = True
-
-    def __enter__(self) -> Self:
-        return self.start()
-
-    def __exit__(self, *exc: object) -> None:
-        self.close()
-
-    @property
-    def api(self) -> Any:
-        if self._api is None or self._closed:
-            raise SimulationError("SUMO session is not running (call start() first)")
-        return self._api
-
-    def step(self) -> float:
-        """One SUMO step; the new time. SUMO's own errors (a bad route in a loaded file, a
-        vehicle it cannot insert) become a SimulationError with SUMO's message."""
-        api = self.api
-        try:
-            api.simulationStep()
-        except (api.TraCIException, api.FatalTraCIError) as exc:
-            message = " ".join(str(exc).split())
-            raise SimulationError(f"SUMO: {message} (see {self.output_dir / 'sumo.log'})") from None
-        return float(api.simulation.getTime())
-
-    @property
-    def time(self) -> float:
-        return float(self.api.simulation.getTime())
-
-    def stops_started(self) -> tuple[str, ...]:
-        return tuple(self.api.simulation.getStopStartingVehiclesIDList())
-
-    def stop_lane(self, edge: str) -> int:
-        """Index of the rightmost lane of ``edge`` that passenger cars may use: where fleet
-        vehicles stop. Lane 0 is not always it: a guessed sidewalk is lane 0 and refuses
-        cars ("not allowed to stop on lane ..._0")."""
-        lane = self._stop_lanes.get(edge)
-        if lane is None:
-            api = self.api
-            n = int(api.edge.getLaneNumber(edge))
-            lane = next((k for k in range(n) if _allows_cars(api, f"{edge}_{k}")), None)
-            if lane is None:
-                raise SimulationError(f"edge {edge!r} has no lane that passenger cars may use")
-            self._stop_lanes[edge] = lane
-        return lane
-
-
-def _allows_cars(api: Any, lane_id: str) -> bool:
-    allowed = api.lane.getAllowed(lane_id)  # empty: every class
-    return (not allowed or FLEET_VCLASS in allowed) and FLEET_VCLASS not in api.lane.getDisallowed(lane_id)
 
 
 class SumoSession(SumoProcess):
@@ -199,6 +84,7 @@ class SumoSession(SumoProcess):
         scale: float = 1.0,
         emission_class: str | None = None,
         gui: bool = False,
+        load_state: Path | None = None,
     ) -> None:
         self.net_file = Path(net_file)
         # absolute: SUMO resolves file names in an additional file relative to that file
@@ -213,7 +99,10 @@ class SumoSession(SumoProcess):
         self.scale = scale
         self.emission_class = emission_class
         self.gui = gui
-        self._subscribed: set[str] = set()
+        self.load_state = load_state  # a saved state to start from (at ``begin``, its time)
+        self.subscribed: set[str] = set()  # vehicles whose road is subscribed
+        # added to SUMO's odometers after a state was loaded (it keeps them to 2 decimals)
+        self.odometer_offset: dict[str, float] = {}
         super().__init__()
 
     # -- lifecycle ---------------------------------------------------------------------
@@ -238,7 +127,10 @@ class SumoSession(SumoProcess):
             *run_output_options(self.output_dir),
             "--ignore-route-errors",
             "false",
+            *STATE_OPTIONS,
         ]
+        if self.load_state is not None:
+            cmd += ["--load-state", str(self.load_state)]
         if self.emission_class:
             cmd += ["--device.emissions.probability", "1"]  # emission totals in tripinfo
         if self.route_files:
@@ -277,14 +169,18 @@ class SumoSession(SumoProcess):
         api = self.api
         results = api.vehicle.getAllSubscriptionResults()
         road_var = api.constants.VAR_ROAD_ID
-        for vid in fleet:
-            if vid not in results and vid not in self._subscribed:
-                try:
-                    api.vehicle.subscribe(vid, [road_var])
-                except api.TraCIException:
-                    continue  # not (yet) in the simulation
-                self._subscribed.add(vid)
+        self.subscribe_roads(vid for vid in fleet if vid not in results and vid not in self.subscribed)
         return {vid: r[road_var] for vid, r in results.items() if vid in fleet}
+
+    def subscribe_roads(self, vehicles: Iterable[str]) -> None:
+        """Subscribe to the road of each vehicle (those not in SUMO now are skipped)."""
+        api = self.api
+        for vid in vehicles:
+            try:
+                api.vehicle.subscribe(vid, [api.constants.VAR_ROAD_ID])
+            except api.TraCIException:
+                continue  # not (yet) in the simulation
+            self.subscribed.add(vid)
 
     def pending_vehicles(self) -> int:
         """Loaded vehicles still waiting for a gap to be inserted (a jammed net's backlog)."""
@@ -345,11 +241,11 @@ class SumoSession(SumoProcess):
             speed=float(v.getSpeed(vid)),
             stopped=bool(v.isStopped(vid)),
             next_edge=next_edge,
-            odometer=float(v.getDistance(vid)),
+            odometer=self.odometer(vid),
         )
 
     def odometer(self, vid: str) -> float:
-        return float(self.api.vehicle.getDistance(vid))
+        return float(self.api.vehicle.getDistance(vid)) + self.odometer_offset.get(vid, 0.0)
 
     def resume(self, vid: str) -> None:
         """End the stop the vehicle is at."""

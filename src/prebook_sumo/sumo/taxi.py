@@ -30,7 +30,8 @@ from xml.sax.saxutils import quoteattr
 from prebook_sumo.errors import SimulationError
 
 # DECEL: as our fleet
-from prebook_sumo.sumo.session import DECEL, EDGEDATA_ALL, SumoProcess, run_output_options
+from prebook_sumo.sumo.process import SumoProcess, run_output_options
+from prebook_sumo.sumo.session import DECEL, EDGEDATA_ALL
 
 log = logging.getLogger(__name__)
 
