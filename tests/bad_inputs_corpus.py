@@ -130,6 +130,31 @@ def _net_in_out(d: Path) -> None:
     (d / "out" / "run.json").write_text('{"status": "complete"}')
 
 
+def _stopped_with_checkpoint(manifest: str, **files: bytes) -> Callable[[Path], None]:
+    """A copy of the finished run marked stopped, with a hand-made ``checkpoint/``."""
+
+    def edit(run: Path) -> None:
+        _marker("stopped")(run)
+        (run / "checkpoint").mkdir()
+        (run / "checkpoint" / "checkpoint.json").write_text(manifest)
+        for name, content in files.items():
+            (run / "checkpoint" / name.replace("__", ".")).write_bytes(content)
+
+    return _damage(edit)
+
+
+_MANIFEST = json.dumps(
+    {
+        "format": 1,
+        "time": 600.0,
+        "sumo_state": "sumo_600.xml.gz",
+        "python_state": "loop_600.pkl",
+        "sha256": {"sumo_600.xml.gz": "0" * 64, "loop_600.pkl": "0" * 64},
+        "logs": {"vehicle_stops.csv": 10, "request_log.csv": 10},
+    }
+)
+RESUME = ["resume", "{d}/run", "--quiet", "--no-audit", "--no-report"]
+
 CASES: list[Case] = [
     # -- config file -------------------------------------------------------------------
     Case("cfg_missing", "config", ["run", "{d}/nowhere.yaml"], r"nowhere\.yaml does not exist"),
@@ -577,6 +602,45 @@ CASES: list[Case] = [
         r"kpis\.json cannot be read",
         setup=_damage(_write("kpis.json", "[]")),
     ),
+    # -- resuming a run from its checkpoint ------------------------------------------------
+    Case("resume_complete_run", "resume", RESUME, r"run holds a complete run", setup=_copy_run),
+    Case(
+        "resume_no_checkpoint",
+        "resume",
+        RESUME,
+        r"run has no checkpoint \(checkpoint/checkpoint\.json is missing\)",
+        setup=_damage(_marker("stopped")),
+    ),
+    Case(
+        "resume_manifest_damaged",
+        "resume",
+        RESUME,
+        r"checkpoint\.json is damaged",
+        setup=_stopped_with_checkpoint('{"format": 1, "time": '),
+    ),
+    Case(
+        "resume_state_missing",
+        "resume",
+        RESUME,
+        r"checkpoint file .*sumo_600\.xml\.gz is missing",
+        setup=_stopped_with_checkpoint(_MANIFEST),
+    ),
+    Case(
+        "resume_state_damaged",
+        "resume",
+        RESUME,
+        r"checkpoint file .*sumo_600\.xml\.gz is damaged",
+        setup=_stopped_with_checkpoint(_MANIFEST, sumo_600__xml__gz=b"not gzip", loop_600__pkl=b"x"),
+    ),
+    Case("resume_not_a_folder", "resume", ["resume", "{d}/nothing"], r"nothing is not a folder"),
+    Case("resume_not_a_run", "resume", ["resume", "{d}"], r"has no readable run\.json"),
+    Case(
+        "run_checkpoint_negative",
+        "cli",
+        [*RUN, "--checkpoint-every", "-60"],
+        r"argument --checkpoint-every: '-60' is not a number of simulated seconds",
+    ),
+    Case("run_checkpoint_nan", "cli", [*RUN, "--checkpoint-every", "nan"], r"argument --checkpoint-every"),
     Case(
         "report_not_a_study",
         "run folder",

@@ -18,7 +18,7 @@ from pathlib import Path
 from typing import NoReturn
 
 from prebook_sumo import __version__
-from prebook_sumo.cli import baseline, data, scenario, studies
+from prebook_sumo.cli import baseline, data, resume, scenario, studies
 from prebook_sumo.cli.common import audit_folder, interrupted_message, report_run
 from prebook_sumo.config import describe_keys, load_config
 from prebook_sumo.errors import PrebookSumoError, RunStopped
@@ -55,6 +55,13 @@ def build_parser() -> argparse.ArgumentParser:
         "--overwrite", action="store_true", help="clear a non-empty output folder of an earlier run first"
     )
     run.add_argument("--quiet", action="store_true", help="no progress bar")
+    run.add_argument(
+        "--checkpoint-every",
+        type=resume.checkpoint_every,
+        metavar="S",
+        help="save a checkpoint every S simulated seconds, for `prebook-sumo resume` "
+        "(output.checkpoint_every)",
+    )
     run.add_argument("--gui", action="store_true", help="run in sumo-gui over traci (needs a display)")
     run.add_argument("--no-audit", action="store_true", help="skip the audit of the outputs")
     run.add_argument("--strict", action="store_true", help="a broken promise fails the audit too")
@@ -74,7 +81,7 @@ def build_parser() -> argparse.ArgumentParser:
     keys = sub.add_parser("config-keys", help="list every config key with its default and meaning")
     keys.set_defaults(func=_cmd_keys)
 
-    for group in (data, baseline, studies, scenario):
+    for group in (data, baseline, studies, scenario, resume):
         group.register(sub)
     return p
 
@@ -83,6 +90,8 @@ def _cmd_run(args: argparse.Namespace) -> int:
     from prebook_sumo.simulation.loop import run  # heavy (pandas, SUMO, solvers): not at CLI start-up
 
     formats = [f"output.table_format={args.format}"] if args.format else []
+    if args.checkpoint_every is not None:
+        formats.append(f"output.checkpoint_every={args.checkpoint_every!r}")
     cfg = load_config(args.config, [*args.overrides, *formats])
     out = args.output or cfg.output.dir
     try:

@@ -150,23 +150,26 @@ def run_folder(
     _mark_quietly(out, RunState.COMPLETE, None)
 
 
-@contextmanager
-def resumed_folder(run_dir: Path, *, command: str = "resume") -> Iterator[Path]:
-    """Mark a stopped run's folder ``running`` again for its resumption, then ``complete``
-    or ``stopped`` as :func:`run_folder` does. A complete run, or one whose process still
-    runs, is refused (:class:`RunFolderError`)."""
-    out = Path(run_dir).expanduser().resolve()
-    marker = read_marker(out) or {}
+def check_resumable(run_dir: Path) -> None:
+    """A run folder that ``resume`` may continue: marked stopped (or running, from a process
+    killed hard); :class:`RunFolderError` otherwise."""
+    marker = read_marker(Path(run_dir))
+    if marker is None:
+        raise RunFolderError(f"{run_dir} has no readable {MARKER}: it is not the folder of a run")
     if marker.get("status") == RunState.COMPLETE:
         raise RunFolderError(f"{run_dir} holds a complete run: there is nothing to resume")
     pid = marker.get("pid")
-    if (
-        marker.get("status") == RunState.RUNNING
-        and isinstance(pid, int)
-        and pid != os.getpid()
-        and _alive(pid)
-    ):
+    running = marker.get("status") == RunState.RUNNING
+    if running and isinstance(pid, int) and pid != os.getpid() and _alive(pid):
         raise RunFolderError(f"{run_dir} is marked running by process {pid}, which still runs: stop it first")
+
+
+@contextmanager
+def resumed_folder(run_dir: Path, *, command: str = "resume") -> Iterator[Path]:
+    """Mark a stopped run's folder ``running`` again for its resumption, then ``complete``
+    or ``stopped`` as :func:`run_folder` does (after :func:`check_resumable`)."""
+    check_resumable(run_dir)
+    out = Path(run_dir).expanduser().resolve()
     try:
         write_marker(out, RunState.RUNNING, command=command)
     except OSError as exc:

@@ -22,7 +22,7 @@ import time
 from pathlib import Path
 
 from prebook_sumo.errors import CheckpointError
-from prebook_sumo.results.run_dir import resumed_folder
+from prebook_sumo.results.run_dir import check_resumable, resumed_folder
 from prebook_sumo.results.writers import RunFiles
 from prebook_sumo.simulation.checkpoint import (
     LOOP_STATE,
@@ -53,6 +53,7 @@ SUMO_OUTPUTS = (
 
 def resume(run_dir: Path, *, progress: bool | None = None) -> RunResult:
     """Continue the stopped run in ``run_dir`` from its last checkpoint to its end."""
+    check_resumable(run_dir)
     ck = read_checkpoint(run_dir)
     cfg = ck.config()
     with resumed_folder(run_dir) as out:

@@ -10,7 +10,11 @@ Three things it does not keep are restored here after loading:
 
 * **odometers**: SUMO writes a vehicle's driven distance with 2 decimals whatever the
   precision; the loop reads odometers (stop log, fleet km), so the exact values are kept
-  beside the state and the difference is added to every later reading;
+  beside the state and the difference is added to every later reading. (Writing them into
+  the state file does not help: its value is not what ``getDistance`` returns, which adds
+  the way driven on the current lane.) The stop log's odometers (2 decimals) come out
+  identical; the final odometers and fleet km can differ in their last bits (~1e-12 m),
+  as SUMO then adds the same steps to a different base;
 * **subscriptions** (the fleet's roads for learned travel times) are not part of the state:
   they are made again before the first step;
 * changes made through the API to the network itself (``lane.setDisallowed``,
