@@ -103,6 +103,7 @@ def test_resume_restores_live_and_learned_travel_times(tmp_path: Path, travel_ti
     """With travel times that follow SUMO (the oracle's edge times, the fleet's road
     subscriptions), a resumed run still equals the uninterrupted one."""
     sets = ["output.progress=false", f"network.travel_times={travel_times}", "simulation.end=1800"]
+    sets.append("network.learned_min_drives=200")  # learned times in use before and after 900 s
     full = load_config(DEMO_CONFIG, sets)
     run(full, tmp_path / "full", progress=False)
     cfg = load_config(DEMO_CONFIG, [*sets, "output.checkpoint_every=900"])
