@@ -21,7 +21,7 @@ from prebook_sumo.config import load_config
 from prebook_sumo.errors import CheckpointError, RunStopped
 from prebook_sumo.results.audit import audit_run
 from prebook_sumo.results.run_dir import config_inputs, read_marker, run_folder
-from prebook_sumo.simulation.checkpoint import CHECKPOINT_DIR, MANIFEST, read_checkpoint
+from prebook_sumo.simulation.checkpoint import CHECKPOINT_DIR, MANIFEST, Schedule, read_checkpoint
 from prebook_sumo.simulation.loop import CoSimulation, run
 from prebook_sumo.simulation.resume import resume
 
@@ -69,11 +69,12 @@ def test_checkpoints_do_not_change_the_run(tmp_path: Path):
 
 
 def test_resume_after_a_failure_gives_the_uninterrupted_run(tmp_path: Path):
-    """Stopped by an exception at t=1500 (last checkpoint 1200), resumed: the same tables
-    and request log as the uninterrupted run, and run.json says complete."""
+    """Stopped by an exception at t=1500 (checkpoint_every 600 is rounded up to the edgeData
+    period, 900 s: the last checkpoint is of t=900), resumed: the same tables and KPIs as the
+    uninterrupted run, and run.json says complete."""
     cfg = load_config(DEMO_CONFIG, ["output.progress=false", "output.checkpoint_every=600"])
     _run_and_fail(cfg, tmp_path, 1500)
-    assert read_checkpoint(tmp_path).time == 1200
+    assert read_checkpoint(tmp_path).time == 900
     assert read_marker(tmp_path)["status"] == "stopped"
     result = resume(tmp_path, progress=False)
     assert result.stopped is None
@@ -82,11 +83,12 @@ def test_resume_after_a_failure_gives_the_uninterrupted_run(tmp_path: Path):
     assert read_marker(tmp_path)["status"] == "complete"
     assert not (tmp_path / CHECKPOINT_DIR).exists()
     assert audit_run(tmp_path).ok
-    # the KPIs too, but SUMO's edgeData restart at the checkpoint (docs/checkpoints.md), and
-    # the fleet km are summed from odometers SUMO continues from a rounded base (~1e-12 m)
+    # the KPIs too (SUMO's edgeData joined across the checkpoint give the same traffic); the
+    # fleet km are summed from odometers SUMO continues from a rounded base (~1e-12 m off)
     kpis, golden = (_kpis_without_wall_times(d / "kpis.json") for d in (tmp_path, GOLDEN))
-    kpis.pop("traffic"), golden.pop("traffic")
+    assert kpis.keys() == golden.keys()
     assert _flat(kpis) == pytest.approx(_flat(golden), rel=1e-12)
+    assert [p.name for p in tmp_path.glob("*.before-resume")] == ["sumo.log.before-resume"]
 
 
 def _flat(d: object, key: str = "") -> dict[str, object]:
@@ -155,7 +157,15 @@ def test_resume_refuses_logs_shorter_than_the_checkpoint(tmp_path: Path):
     cfg = load_config(
         DEMO_CONFIG, ["output.progress=false", "output.checkpoint_every=600", "simulation.end=1200"]
     )
-    _run_and_fail(cfg, tmp_path, 700)
+    _run_and_fail(cfg, tmp_path, 1000)
     (tmp_path / "vehicle_stops.csv").write_text("vehicle\n")
     with pytest.raises(CheckpointError, match=r"vehicle_stops\.csv is shorter than at the checkpoint"):
         resume(tmp_path, progress=False)
+
+
+def test_checkpoint_schedule_falls_on_edgedata_periods():
+    """Checkpoints are due on the grid of `every` rounded up to the edgeData period."""
+    s = Schedule(0.0, 600.0, 900.0)
+    assert [t for t in range(0, 4000) if s.due(float(t))] == [900, 1800, 2700, 3600]
+    assert Schedule(100.0, 1000.0, 900.0, now=1900.0).next == 3700.0
+    assert Schedule(0.0, 0.0, 900.0).next == float("inf")

@@ -58,10 +58,14 @@ NETWORK_CACHES = ("_rows", "_loop")
 
 
 class Schedule:
-    """When checkpoints are due: the first step boundary at or after ``start + k·every``."""
+    """When checkpoints are due: the first step boundary at or after ``start + k·every``,
+    ``every`` rounded up to a multiple of ``period`` (``output.edgedata_period``): SUMO's
+    edgeData of a resumed run then continue with the same intervals (see
+    :mod:`prebook_sumo.sumo.outputs`)."""
 
-    def __init__(self, start: float, every: float, now: float | None = None) -> None:
-        self.start, self.every = start, every
+    def __init__(self, start: float, every: float, period: float, now: float | None = None) -> None:
+        self.start = start
+        self.every = math.ceil(every / period - 1e-9) * period if every > 0 else 0.0
         self.next = self._after(start if now is None else now)
 
     def _after(self, t: float) -> float:

@@ -115,7 +115,9 @@ class CoSimulation:
         self.step_hooks: list[Callable[[float], None]] = list(on_step)
         self.lost_vehicles: dict[VehicleId, float] = {}  # removed by SUMO: vehicle → time
         # output.checkpoint_every: see prebook_sumo.simulation.checkpoint (and resume)
-        self.checkpoints = Schedule(cfg.simulation.start, cfg.output.checkpoint_every)
+        out = cfg.output
+        self.checkpoints = Schedule(cfg.simulation.start, out.checkpoint_every, out.edgedata_period)
+        self.after_close: list[Callable[[], None]] = []  # when SUMO has written its outputs
 
     # -- the story of a run ------------------------------------------------------------
     def run(self, until: float | None = None) -> float:
@@ -256,6 +258,8 @@ class CoSimulation:
         odometers = final_odometers(self.session, self.vehicles)
         extra = extra_kpis(self.times, self.scenario, self.lost_vehicles, self.background, self.session)
         self.close()
+        for done in self.after_close:
+            done()
         extra |= emission_section(self.cfg, self.output_dir)  # SUMO writes them when it closes
         unread = (set(self.vehicles) | set(self.lost_vehicles)) - odometers.keys()
         odometers |= tripinfo_odometers(self.output_dir, unread)

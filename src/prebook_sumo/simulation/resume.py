@@ -36,7 +36,15 @@ from prebook_sumo.simulation.checkpoint import (
 from prebook_sumo.simulation.commands import open_session
 from prebook_sumo.simulation.loop import CoSimulation
 from prebook_sumo.simulation.record import RunResult
-from prebook_sumo.sumo.session import EDGEDATA_ALL, EDGEDATA_FLEET, EMISSIONS_ALL, EMISSIONS_FLEET, FCD_FILE
+from prebook_sumo.sumo.outputs import BEFORE_RESUME, join_output, vehicles_on_edges
+from prebook_sumo.sumo.session import (
+    EDGEDATA_ALL,
+    EDGEDATA_FLEET,
+    EMISSIONS_ALL,
+    EMISSIONS_FLEET,
+    FCD_FILE,
+    FLEET_VTYPE,
+)
 from prebook_sumo.sumo.state import restore_state
 
 # SUMO's outputs: the resumed SUMO writes them anew from the checkpoint on
@@ -74,7 +82,7 @@ def restore(sim: CoSimulation, ck: Checkpoint) -> None:
     _truncate_logs(out, ck.log_sizes)
     for name in SUMO_OUTPUTS:
         if (out / name).is_file():
-            (out / name).replace(out / f"{name}.before-resume")
+            (out / name).replace(out / f"{name}{BEFORE_RESUME}")
     sim.files = RunFiles(out, sim.cfg, sim.params, append=True)
     state, snapshot = load_loop_state(ck, sim)
     for name in LOOP_STATE:
@@ -87,8 +95,23 @@ def restore(sim: CoSimulation, ck: Checkpoint) -> None:
     sim.session.start()
     restore_state(sim.session, snapshot)
     sim._wall0 = time.perf_counter() - state["wall_seconds"]
-    sim.checkpoints = Schedule(sim.cfg.simulation.start, sim.cfg.output.checkpoint_every, ck.time)
+    out_cfg = sim.cfg.output
+    sim.checkpoints = Schedule(
+        sim.cfg.simulation.start, out_cfg.checkpoint_every, out_cfg.edgedata_period, ck.time
+    )
+    placed = {  # read now: the resumed run's own checkpoints replace this one
+        EDGEDATA_ALL: vehicles_on_edges(ck.sumo_state),
+        EDGEDATA_FLEET: vehicles_on_edges(ck.sumo_state, FLEET_VTYPE),
+    }
+    sim.after_close.append(lambda: _join_outputs(out, ck.time, placed))
     sim.show_progress_from(ck.time)
+
+
+def _join_outputs(out: Path, until: float, placed: dict[str, dict[str, int]]) -> None:
+    """SUMO's outputs of the whole run, from the stopped process's and the resumed one's."""
+    for name in SUMO_OUTPUTS:
+        if join_output(out / name, until, placed.get(name)):
+            (out / f"{name}{BEFORE_RESUME}").unlink()
 
 
 def _truncate_logs(out: Path, sizes: dict[str, int]) -> None:
