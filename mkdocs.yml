@@ -27,6 +27,7 @@ nav:
       - Commands: reference/cli.md
       - Config keys: reference/config.md
       - Outputs: reference/outputs.md
+      - Checkpoints and resume: reference/checkpoints.md
       - Python API: reference/api.md
   - Changelog: changelog.md
 
