@@ -93,7 +93,8 @@ class Checkpoint:
     def config(self) -> Config:
         """The run's config (the first record of the pickle)."""
         with self.python_state.open("rb") as fh:
-            return _header(fh, self.python_state)["cfg"]  # type: ignore[no-any-return]
+            cfg: Config = _header(fh, self.python_state)["cfg"]
+        return cfg
 
 
 def save_checkpoint(sim: CoSimulation) -> Path:
@@ -110,6 +111,7 @@ def save_checkpoint(sim: CoSimulation) -> Path:
         pickle.dump({"format": FORMAT, "version": __version__, "cfg": sim.cfg}, fh, protocol=5)
         _Pickler(fh, _refs(sim)).dump(_loop_state(sim, snapshot))
     files = (state_file, py_file)
+    sizes = {p.name: p.stat().st_size for p in files}
     manifest = {
         "format": FORMAT,
         "version": __version__,
@@ -117,7 +119,7 @@ def save_checkpoint(sim: CoSimulation) -> Path:
         "sumo_state": state_file.name,
         "python_state": py_file.name,
         "sha256": {p.name: _sha256(p) for p in files},
-        "bytes": {p.name: p.stat().st_size for p in files},
+        "bytes": sizes,
         "logs": logs,
         "save_seconds": round(time.perf_counter() - s0, 3),
     }
@@ -130,7 +132,7 @@ def save_checkpoint(sim: CoSimulation) -> Path:
     log.info(
         "t=%s: checkpoint saved (%s bytes, %.2f s)",
         sim.t,
-        sum(manifest["bytes"].values()),
+        sum(sizes.values()),
         manifest["save_seconds"],
     )
     return folder / MANIFEST

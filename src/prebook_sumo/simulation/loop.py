@@ -16,7 +16,6 @@ still writes the tables and ``kpis.json`` with ``"stopped"``.
 from __future__ import annotations
 
 import logging
-import math
 import sys
 import time
 from collections.abc import Callable, Sequence
@@ -25,7 +24,6 @@ from types import TracebackType
 from typing import Any, TypeVar
 
 import pandas as pd
-from tqdm import tqdm
 
 from prebook_sumo.config import Config
 from prebook_sumo.errors import PrebookSumoError, RunStopped, SimulationError
@@ -51,6 +49,7 @@ from prebook_sumo.simulation.ledger import Ledger
 from prebook_sumo.simulation.record import (
     Agenda,
     Counters,
+    Progress,
     RunResult,
     extra_kpis,
     fleet_frame,
@@ -107,7 +106,7 @@ class CoSimulation:
         self.t = cfg.simulation.start
         self.agenda = Agenda.of(self.trips.values(), cfg.operator)
         self.dispatch: Dispatch | None = None
-        self._bar: tqdm[Any] | None = None
+        self.bar = Progress(cfg.simulation, self.progress)
         self._wall0 = time.perf_counter()
         self.count = Counters()
         # called with the time before every SUMO step, e.g. to inject faults into SUMO's
@@ -154,7 +153,7 @@ class CoSimulation:
         self._svc().step(t)
         if self.agenda.batch_due(t):
             self._batch(t)
-        self._show_progress(t)
+        self.bar.show(t, self.ledger)
         return t
 
     @property
@@ -210,15 +209,8 @@ class CoSimulation:
         )
         self.dispatch.prebook(self.t)
         self.agenda.begin(self.t)
-        self.show_progress_from(self.t)
+        self.bar.begin(self.t, self.ledger)
         return self.t
-
-    def show_progress_from(self, t: float) -> None:
-        """The progress bar (if shown), from simulation time ``t`` on."""
-        if self.progress:
-            sim = self.cfg.simulation
-            self._bar = tqdm(total=sim.end + sim.drain - sim.start, unit="sim s", mininterval=1.0)
-            self._show_progress(t)
 
     def _sumo_step(self) -> float:
         s0 = time.perf_counter()
@@ -249,8 +241,7 @@ class CoSimulation:
         stand); the result. Safe to call twice, and after the run stopped."""
         if self.result is not None:
             return self.result
-        if self._bar is not None:
-            self._bar.close()
+        self.bar.close()
         if self.files is None:  # never started: nothing ran, nothing to write
             raise SimulationError("the run was never started: call run() or step() first")
         if self.service is not None:
@@ -339,12 +330,6 @@ class CoSimulation:
     def stop_log(self) -> pd.DataFrame:
         """The stops so far (the columns of ``vehicle_stops.csv``)."""
         return stops_frame(self.stops)
-
-    def _show_progress(self, t: float) -> None:
-        if self._bar is not None:
-            self._bar.n = min(t - self.cfg.simulation.start, self._bar.total or math.inf)
-            self._bar.set_postfix(self.ledger.counts(), refresh=False)
-            self._bar.update(0)
 
     def _say(self, text: str) -> None:
         if self.progress:  # this can take minutes on a big day: say what is going on

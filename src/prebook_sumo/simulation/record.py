@@ -14,8 +14,9 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import pandas as pd
+from tqdm import tqdm
 
-from prebook_sumo.config import OperatorConfig
+from prebook_sumo.config import OperatorConfig, SimulationConfig
 from prebook_sumo.errors import PrebookSumoError, RunFolderError
 from prebook_sumo.model import Position, RequestId, RequestKind, StopEvent, TripSpec, VehicleId
 from prebook_sumo.results.kpi_types import Kpis
@@ -28,6 +29,7 @@ from prebook_sumo.sumo.session import SumoSession
 
 if TYPE_CHECKING:
     from prebook_sumo.scenario import Scenario
+    from prebook_sumo.simulation.ledger import Ledger
     from prebook_sumo.simulation.times import TimesUpdater
 
 log = logging.getLogger(__name__)
@@ -215,3 +217,28 @@ def tripinfo_odometers(output_dir: Path, unread: set[VehicleId]) -> dict[Vehicle
     except RunFolderError as exc:  # SUMO died before closing it: those km stay unknown
         log.warning("km of vehicles SUMO did not list at the end unknown: %s", exc)
         return {}
+
+
+class Progress:
+    """The progress bar over simulated time, with the served and rejected so far (if shown)."""
+
+    def __init__(self, sim: SimulationConfig, shown: bool) -> None:
+        self.sim, self.shown = sim, shown
+        self._bar: tqdm[Any] | None = None
+
+    def begin(self, t: float, ledger: Ledger) -> None:
+        """From simulation time ``t`` on (the start, or a checkpoint)."""
+        if self.shown:
+            sim = self.sim
+            self._bar = tqdm(total=sim.end + sim.drain - sim.start, unit="sim s", mininterval=1.0)
+            self.show(t, ledger)
+
+    def show(self, t: float, ledger: Ledger) -> None:
+        if self._bar is not None:
+            self._bar.n = min(t - self.sim.start, self._bar.total or math.inf)
+            self._bar.set_postfix(ledger.counts(), refresh=False)
+            self._bar.update(0)
+
+    def close(self) -> None:
+        if self._bar is not None:
+            self._bar.close()

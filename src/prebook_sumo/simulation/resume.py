@@ -18,6 +18,7 @@ renamed ``*.before-resume`` (see ``docs/checkpoints.md``).
 
 from __future__ import annotations
 
+import logging
 import time
 from pathlib import Path
 
@@ -47,6 +48,8 @@ from prebook_sumo.sumo.session import (
 )
 from prebook_sumo.sumo.state import restore_state
 
+log = logging.getLogger(__name__)
+
 # SUMO's outputs: the resumed SUMO writes them anew from the checkpoint on
 SUMO_OUTPUTS = (
     "tripinfo.xml",
@@ -64,6 +67,11 @@ def resume(run_dir: Path, *, progress: bool | None = None) -> RunResult:
     check_resumable(run_dir)
     ck = read_checkpoint(run_dir)
     cfg = ck.config()
+    if cfg.background.file is not None:
+        log.warning(
+            "background traffic: SUMO's saved state does not reproduce randomly driving cars exactly "
+            "(SUMO issues #16765, #17532); the resumed run goes on validly but not as an uninterrupted one"
+        )
     with resumed_folder(run_dir) as out:
         with CoSimulation(cfg, out, progress=progress) as sim:
             restore(sim, ck)
@@ -104,7 +112,7 @@ def restore(sim: CoSimulation, ck: Checkpoint) -> None:
         EDGEDATA_FLEET: vehicles_on_edges(ck.sumo_state, FLEET_VTYPE),
     }
     sim.after_close.append(lambda: _join_outputs(out, ck.time, placed))
-    sim.show_progress_from(ck.time)
+    sim.bar.begin(ck.time, sim.ledger)
 
 
 def _join_outputs(out: Path, until: float, placed: dict[str, dict[str, int]]) -> None:
