@@ -100,6 +100,30 @@ def _flat(d: object, key: str = "") -> dict[str, object]:
     return {key: d}
 
 
+def test_a_resumed_run_killed_and_resumed_again_gives_the_uninterrupted_run(tmp_path: Path):
+    """Stopped at 1500 (checkpoint 900), resumed and killed by SIGKILL at 2000 (checkpoint
+    1800, SUMO's outputs never joined), resumed again: still the golden tables and KPIs."""
+    cfg = load_config(DEMO_CONFIG, ["output.progress=false", "output.checkpoint_every=900"])
+    _run_and_fail(cfg, tmp_path, 1500)
+    code = (
+        "import os, signal, sys\n"
+        "from pathlib import Path\n"
+        "from prebook_sumo.simulation.resume import resume\n"
+        "def die(t):\n"
+        "    if t >= 2000:\n"
+        "        os.kill(os.getpid(), signal.SIGKILL)\n"
+        "resume(Path(sys.argv[1]), progress=False, on_step=[die])\n"
+    )
+    killed = subprocess.run([sys.executable, "-c", code, str(tmp_path)], cwd=ROOT, timeout=600)
+    assert killed.returncode == -signal.SIGKILL
+    assert read_checkpoint(tmp_path).time == 1800
+    resume(tmp_path, progress=False)
+    for name in TABLES:
+        assert (tmp_path / name).read_bytes() == (GOLDEN / name).read_bytes(), name
+    kpis, golden = (_kpis_without_wall_times(d / "kpis.json") for d in (tmp_path, GOLDEN))
+    assert _flat(kpis) == pytest.approx(_flat(golden), rel=1e-12)
+
+
 @pytest.mark.parametrize("travel_times", ["live", "learned"])
 def test_resume_restores_live_and_learned_travel_times(tmp_path: Path, travel_times: str):
     """With travel times that follow SUMO (the oracle's edge times, the fleet's road

@@ -2,9 +2,11 @@
 
 A SUMO resumed from a saved state writes its outputs anew from the checkpoint's time on:
 ``tripinfo.xml`` lists only the trips that end after it, ``edgedata*.xml.gz`` start a new
-interval there. The stopped process's files (renamed ``*.before-resume``) hold the rest, and
-more: what it simulated after the checkpoint, which the resumed run simulates again. So
-each file is joined from its elements, by time:
+interval there. The stopped process's files hold the rest, and more: what it simulated
+after the checkpoint, which the resumed run simulates again. So before the resumed SUMO
+starts, :func:`cut_output` keeps their elements before the checkpoint in ``*.before-resume``
+(after those an earlier resume kept there, if that resumed run was killed), and once it has
+closed, :func:`join_output` puts them in front of its own:
 
 * edgeData (``<interval begin end>``): the stopped run's intervals that end by the
   checkpoint, then the resumed run's. Checkpoints fall on ends of edgeData periods (see
@@ -38,26 +40,43 @@ _ATTR = re.compile(r'(\w+)="([^"]*)"')
 Keep = Callable[[dict[str, str]], bool]
 
 
-def join_output(path: Path, until: float, on_edges: Mapping[str, int] | None = None) -> bool:
-    """Join ``path`` (written by the resumed SUMO) with ``path`` + ``.before-resume`` (the
-    stopped one's) at the checkpoint's time ``until``; whether a join was done (False:
-    not a file SUMO resumes, or one of them is missing). ``on_edges``: the vehicles this
-    edgeData counts on each edge in the saved state (not entered, but placed there)."""
+def cut_output(path: Path, until: float, started: tuple[float, Mapping[str, int]] | None = None) -> None:
+    """Before a resumed SUMO starts: move what the stopped process wrote into ``path`` before
+    the checkpoint at ``until`` to ``path`` + ``.before-resume`` (after what an earlier
+    resume kept there, if that resumed run was killed before joining). ``started``: the
+    time and the vehicles on each edge of the state the stopped process itself had been
+    resumed from (its first interval's ``entered`` is corrected by them)."""
     before = path.with_name(path.name + BEFORE_RESUME)
-    if not (before.is_file() and path.is_file()):
+    rule = _rule(path.name, until)
+    if not path.is_file():
+        return
+    if rule is None:  # sumo.log: kept as it is
+        path.replace(before)
+        return
+    tag, keep_before, _ = rule
+    if tag == "interval":
+        _warn_spanning(path, until)
+    sources: list[tuple[Path, Keep]] = [(before, _all)] if before.is_file() else []
+    tmp = path.with_name(f".{path.name}.cut")
+    with _open(tmp, "wt") as out:
+        for source, keep in [*sources, (path, keep_before)]:
+            fix = started if source is path and tag == "interval" else None
+            _copy_blocks(source, tag, keep, out, fix)
+    tmp.replace(before)
+    path.unlink()
+
+
+def join_output(path: Path, until: float, on_edges: Mapping[str, int] | None = None) -> bool:
+    """After the resumed SUMO closed: ``path`` (what it wrote) joined after ``path`` +
+    ``.before-resume`` (:func:`cut_output`), which is removed; whether there was a join.
+    ``on_edges``: the vehicles this edgeData counts on each edge in the state the resumed
+    SUMO started from at ``until`` (placed there, not entered)."""
+    before = path.with_name(path.name + BEFORE_RESUME)
+    rule = _rule(path.name, until)
+    if rule is None or not (before.is_file() and path.is_file()):
         return False
-    name = path.name
-    if name.startswith("tripinfo"):
-        rule: tuple[str, Keep, Keep] = ("tripinfo", lambda a: 0 <= _f(a, "arrival") <= until, _all)
-    elif name.startswith("edgedata"):
-        rule = ("interval", lambda a: _f(a, "end") <= until + 1e-6, lambda a: _f(a, "begin") >= until - 1e-6)
-        _warn_spanning(before, until)
-    elif name.startswith("fcd"):
-        rule = ("timestep", lambda a: _f(a, "time") <= until + 1e-6, lambda a: _f(a, "time") > until + 1e-6)
-    else:
-        return False
-    tag, keep_before, keep_after = rule
-    tmp = path.with_name(f".{name}.joined")
+    tag, _, keep_after = rule
+    tmp = path.with_name(f".{path.name}.joined")
     with _open(tmp, "wt") as out:
         header, footer = [], []
         for kind, lines, _ in _blocks(path, tag):
@@ -66,19 +85,38 @@ def join_output(path: Path, until: float, on_edges: Mapping[str, int] | None = N
             elif kind == "footer":
                 footer = lines
         out.writelines(header)
-        for source, keep in ((before, keep_before), (path, keep_after)):
-            try:
-                for kind, lines, attrs in _blocks(source, tag):
-                    if kind == "block" and keep(attrs):
-                        placed = (
-                            source is path and tag == "interval" and abs(_f(attrs, "begin") - until) < 1e-6
-                        )
-                        out.writelines(_uncount(lines, on_edges) if placed and on_edges else lines)
-            except (EOFError, OSError) as exc:  # killed hard: SUMO never closed the file
-                log.warning("%s ends early (%s): its elements after that point are missing", source.name, exc)
+        _copy_blocks(before, tag, _all, out, None)
+        fix = (until, on_edges) if on_edges and tag == "interval" else None
+        _copy_blocks(path, tag, keep_after, out, fix)
         out.writelines(footer)
     tmp.replace(path)
+    before.unlink()
     return True
+
+
+def _rule(name: str, until: float) -> tuple[str, Keep, Keep] | None:
+    """The element of a SUMO output, which of the stopped run's to keep, which of the resumed's."""
+    if name.startswith("tripinfo"):
+        return "tripinfo", lambda a: 0 <= _f(a, "arrival") <= until, _all
+    if name.startswith("edgedata"):
+        return "interval", lambda a: _f(a, "end") <= until + 1e-6, lambda a: _f(a, "begin") >= until - 1e-6
+    if name.startswith("fcd"):
+        return "timestep", lambda a: _f(a, "time") <= until + 1e-6, lambda a: _f(a, "time") > until + 1e-6
+    return None
+
+
+def _copy_blocks(
+    source: Path, tag: str, keep: Keep, out: IO[str], placed: tuple[float, Mapping[str, int]] | None
+) -> None:
+    """Write the elements of ``source`` that ``keep`` accepts; the interval that begins at
+    ``placed[0]`` without the vehicles SUMO placed on each edge then."""
+    try:
+        for kind, lines, attrs in _blocks(source, tag):
+            if kind == "block" and keep(attrs):
+                first = placed is not None and abs(_f(attrs, "begin") - placed[0]) < 1e-6
+                out.writelines(_uncount(lines, placed[1]) if first and placed else lines)
+    except (EOFError, OSError) as exc:  # killed hard: SUMO never closed the file
+        log.warning("%s ends early (%s): its elements after that point are missing", source.name, exc)
 
 
 def _blocks(path: Path, tag: str) -> Iterator[tuple[str, list[str], dict[str, str]]]:
