@@ -206,7 +206,11 @@ def _all(attrs: dict[str, str]) -> bool:
 
 
 def _open(path: Path, mode: str) -> IO[str]:
-    name = path.name.removesuffix(BEFORE_RESUME).removeprefix(".").removesuffix(".joined")
+    """Gzip for the files SUMO writes gzipped (``*.gz``, also our ``.cut``/``.joined``/
+    ``.before-resume`` copies of them)."""
+    name = path.name
+    for suffix in (BEFORE_RESUME, ".cut", ".joined"):
+        name = name.removesuffix(suffix)
     if name.endswith(".gz"):
         return gzip.open(path, mode, encoding="utf-8")  # type: ignore[return-value]
     return path.open(mode, encoding="utf-8")
