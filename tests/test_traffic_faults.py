@@ -95,6 +95,22 @@ def test_a_closed_edge_breaks_promises_but_loses_no_customer(tmp_path: Path):
     _lost_customers_are_accounted_for(req, kpis, report)
 
 
+def test_a_closed_stop_edge_does_not_stop_the_run(tmp_path: Path):
+    """The edge of a busy vehicle's next stop closed to cars: SUMO refuses every plan to it
+    (it used to stop the run after 30 refusals); the plan is retried while the edge stays
+    closed, the run goes to its end, and every customer ends with a reason."""
+
+    def close(sim: CoSimulation, veh: Vehicle, hit: dict[str, Any]) -> None:
+        edge = veh.queue[0].position.edge
+        for k in range(sim.session.api.edge.getLaneNumber(edge)):
+            faults.close_lane(sim.session, f"{edge}_{k}")
+
+    sim, _ = _run(tmp_path, close)
+    req, kpis, report = _nothing_lost(sim, tmp_path)
+    assert kpis["fleet"]["sumo_plan_refusals"] > 0  # SUMO did refuse the plans to the closed edge
+    _lost_customers_are_accounted_for(req, kpis, report)
+
+
 def test_an_edge_at_a_crawl_makes_rides_late_not_lost(tmp_path: Path):
     """The edge ahead of a busy vehicle slowed to 0.3 m/s: its customer rides far longer than
     promised; the audit reports the detour as a promise broken by traffic."""

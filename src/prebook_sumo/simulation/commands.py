@@ -6,7 +6,10 @@
 * :func:`push_plan`: the vehicle's queue as SUMO route (the oracle's fastest edges) to the
   next stop plus that stop. If SUMO refuses the stop (e.g. too close to brake), the vehicle
   is routed around the block instead; if SUMO refuses that route too (an edge closed to
-  cars since the oracle was built), SUMO's own router for the fleet vType is asked.
+  cars since the oracle was built), SUMO's own router for the fleet vType is asked. If SUMO
+  refuses all three because an edge the plan needs (the stop's, or one on every way to it) is
+  closed to the fleet in SUMO, that is traffic, not an error: the vehicle keeps its course
+  and the plan is pushed again every ``CLOSED_RETRY`` s until it goes through.
 """
 
 from __future__ import annotations
@@ -32,6 +35,7 @@ BRAKE_MARGIN = 3.0  # m beyond the braking distance where a new stop may be plac
 MAX_PUSH_RETRIES = 30
 INSERT_STEPS = 600  # steps SUMO gets to insert and park the whole fleet
 MOVED = 0.5  # m of odometer since its release that tell "left the stop" from "still there"
+CLOSED_RETRY = 30.0  # s between pushes of a plan SUMO refuses for an edge closed to the fleet
 
 
 def divertible_state(veh: Vehicle, t: float, session: SumoSession, network: SumoNetwork) -> VehicleState:
@@ -76,8 +80,10 @@ def push_plan(veh: Vehicle, start: Position, session: SumoSession, network: Sumo
     def sumo_route(start: Position, to: Position, network: SumoNetwork) -> list[str]:
         return list(session.find_route(start.edge, to.edge)[2])
 
+    tried: list[str] = [position.edge]
     for routing in (_route, _around_the_block, sumo_route):
         route = routing(start, position, network)
+        tried += route
         try:
             session.apply_plan(veh.id, route, [StopPlacement(position.edge, position.offset)])
         except SimulationError as exc:
@@ -86,9 +92,17 @@ def push_plan(veh: Vehicle, start: Position, session: SumoSession, network: Sumo
             continue
         veh.target = Leg(stops, position, leave_by)
         veh.plan_pending = False
-        veh.push_failures = 0
+        veh.push_failures, veh.retry_at = 0, -1.0
         return refusals
     veh.plan_pending = True
+    closed = session.closed_to_fleet(tried)
+    if closed:  # closed in SUMO since the oracle was built: retry later, not a failure of ours
+        if veh.retry_at < 0:
+            log.warning(
+                "vehicle %s: its plan needs %s, closed to the fleet in SUMO; retrying", veh.id, closed
+            )
+        veh.retry_at = session.time + CLOSED_RETRY
+        return refusals
     veh.push_failures += 1
     if veh.push_failures > MAX_PUSH_RETRIES:
         raise SimulationError(f"vehicle {veh.id}: SUMO refused its plan {MAX_PUSH_RETRIES} times in a row")

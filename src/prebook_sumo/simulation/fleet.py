@@ -87,6 +87,7 @@ class Vehicle:
     early_since: tuple[float, float] = (0.0, 0.0)  # EARLY: (time, odometer) of its arrival
     plan_pending: bool = False
     push_failures: int = 0
+    retry_at: float = -1.0  # a plan refused for an edge closed in SUMO: not re-pushed before
     released_odometer: float = -1.0
     boarded: list[RequestId] = field(default_factory=list)
     alighted: list[RequestId] = field(default_factory=list)

@@ -63,7 +63,7 @@ class StopService:
             if veh.service_due(t):
                 self.end_service(veh, t)
         for veh in self.vehicles.values():
-            if veh.plan_pending and not veh.phase.at_stop:
+            if veh.plan_pending and not veh.phase.at_stop and t >= veh.retry_at:
                 self.push(veh, self.state(veh, t).position)
 
     def arrivals(self, t: float) -> None:

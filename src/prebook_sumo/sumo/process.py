@@ -123,13 +123,13 @@ class SumoProcess:
         if lane is None:
             api = self.api
             n = int(api.edge.getLaneNumber(edge))
-            lane = next((k for k in range(n) if _allows_cars(api, f"{edge}_{k}")), None)
+            lane = next((k for k in range(n) if allows_cars(api, f"{edge}_{k}")), None)
             if lane is None:
                 raise SimulationError(f"edge {edge!r} has no lane that passenger cars may use")
             self._stop_lanes[edge] = lane
         return lane
 
 
-def _allows_cars(api: Any, lane_id: str) -> bool:
+def allows_cars(api: Any, lane_id: str) -> bool:
     allowed = api.lane.getAllowed(lane_id)  # empty: every class
     return (not allowed or FLEET_VCLASS in allowed) and FLEET_VCLASS not in api.lane.getDisallowed(lane_id)

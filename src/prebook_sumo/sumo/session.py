@@ -22,7 +22,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from prebook_sumo.errors import SimulationError
-from prebook_sumo.sumo.process import FLEET_VCLASS, SumoProcess, net_is_geo, run_output_options
+from prebook_sumo.sumo.process import FLEET_VCLASS, SumoProcess, allows_cars, net_is_geo, run_output_options
 
 log = logging.getLogger(__name__)
 
@@ -271,6 +271,17 @@ class SumoSession(SumoProcess):
                 )
         except self._api.TraCIException as exc:
             raise SimulationError(str(exc)) from None
+
+    def closed_to_fleet(self, edges: Iterable[str]) -> list[str]:
+        """The edges of ``edges`` none of whose lanes the fleet may use now (closed through
+        the API, e.g. ``lane.setDisallowed``); their stop lanes are looked up again."""
+        api, out = self.api, []
+        for edge in dict.fromkeys(e for e in edges if not e.startswith(":")):
+            lanes = range(int(api.edge.getLaneNumber(edge)))
+            if not any(allows_cars(api, f"{edge}_{k}") for k in lanes):
+                out.append(edge)
+                self._stop_lanes.pop(edge, None)
+        return out
 
     def set_speed_factor(self, vid: str, factor: float) -> None:
         self.api.vehicle.setSpeedFactor(vid, factor)
