@@ -15,7 +15,9 @@ Random streams, one per purpose, each seeded on its own (:func:`stream`: a named
 * the **demand** side, from the demand seed (``demand.seed``, else ``simulation.seed``):
   ``requests`` (the synthetic draw; the sub-sample ``demand.sample_share`` of a request
   file) and ``prebooking`` (who pre-books; nested: the pre-bookers of a larger share include
-  those of a smaller one);
+  those of a smaller one) and ``prebooking_lead`` (when each pre-booking is made, for
+  ``demand.prebooking_lead`` uniform / lognormal; one draw per request, so neither the share
+  nor the lead model moves any other draw);
 * the **supply** side, from ``simulation.seed``: ``fleet`` (the start positions; they depend
   neither on the demand nor on the pre-booking share, so two shares start from the same
   fleet) and SUMO's own ``--seed``.
@@ -44,6 +46,7 @@ from prebook_sumo.data.demand import (
     sub_sample,
     synthetic_requests,
 )
+from prebook_sumo.data.demand_lead import LeadModel, LeadTimes, dynamic_prebookings, with_lead_times
 from prebook_sumo.errors import DemandError
 from prebook_sumo.model import Position, Request, RequestId, RequestKind, TripSpec, VehicleId
 from prebook_sumo.network.calibration import SpeedCalibration, calibrate
@@ -63,6 +66,7 @@ class Purpose(enum.IntEnum):
     REQUESTS = 0
     PREBOOKING = 1
     FLEET = 2
+    PREBOOKING_LEAD = 3
 
 
 def stream(seed: int, purpose: Purpose) -> random.Random:
@@ -92,9 +96,14 @@ class DemandSummary:
     after_window: int  # sampled, earliest pick-up at or after simulation.end
     simulated: int
     prebooked: int
+    prebooking_lead: str = LeadModel.DAY_BEFORE.value
+    dynamic_prebooked: int = 0  # pre-bookings made after simulation.start
 
     def to_json(self) -> dict[str, Any]:
-        return {
+        lead = {}
+        if self.prebooking_lead != LeadModel.DAY_BEFORE:
+            lead = {"prebooking_lead": self.prebooking_lead, "dynamic_prebooked": self.dynamic_prebooked}
+        return lead | {
             "source": self.source,
             "seed": self.seed,
             "loaded": self.loaded,
@@ -197,7 +206,9 @@ def load_demand(cfg: Config, network: SumoNetwork) -> tuple[list[Request], Deman
         raise DemandError("demand.source is 'file' but demand.file is not set; give the request CSV")
     else:
         lengths = {e: float(network.length[i]) for i, e in enumerate(network.edge_ids)}
-        loaded = read_requests(dem.file, edge_lengths=lengths)
+        loaded = read_requests(
+            dem.file, edge_lengths=lengths, prebooking_times=dem.prebooking_lead == LeadModel.FILE
+        )
     sampled = sub_sample(loaded, dem.sample_share, rng)
     window = split_window(sampled, sim.start, sim.end)
     if window.outside:
@@ -219,6 +230,10 @@ def load_demand(cfg: Config, network: SumoNetwork) -> tuple[list[Request], Deman
                 "the file's kinds, or use an all on-demand file"
             )
         inside = split_prebooked_nested(inside, dem.prebooking_share, stream(seed, Purpose.PREBOOKING))
+    lead = LeadModel(dem.prebooking_lead)
+    if lead.drawn:
+        times = LeadTimes(lead, dem.prebooking_lead_min, dem.prebooking_lead_max)
+        inside = with_lead_times(inside, times, stream(seed, Purpose.PREBOOKING_LEAD))
     summary = DemandSummary(
         source=dem.source,
         seed=seed,
@@ -229,6 +244,8 @@ def load_demand(cfg: Config, network: SumoNetwork) -> tuple[list[Request], Deman
         after_window=window.after,
         simulated=len(inside),
         prebooked=sum(r.kind is RequestKind.PREBOOKED for r in inside),
+        prebooking_lead=lead.value,
+        dynamic_prebooked=dynamic_prebookings(inside, sim.start),
     )
     return inside, summary
 

@@ -15,12 +15,13 @@ import math
 import re
 import types
 import typing
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Literal
 
 from prebook_sumo import scenarios
-from prebook_sumo.config.sections import Config
+from prebook_sumo.config.sections import Config, DemandConfig
 from prebook_sumo.errors import ConfigError
 from prebook_sumo.yaml_input import parse_yaml, read_text_file
 
@@ -236,6 +237,7 @@ def _check_cross_fields(cfg: Config, ctx: _Ctx) -> None:
             f"simulation.step_length = {sim.step_length:g} s is longer than the simulated window "
             f"({window:g} s)"
         )
+    _check_prebooking_lead(dem, blame)
     _check_input_file(net.net_file, "network.net_file", at)
     if net.factors_file is not None:
         _check_input_file(net.factors_file, "network.factors_file", at)
@@ -254,6 +256,29 @@ def _check_cross_fields(cfg: Config, ctx: _Ctx) -> None:
                 "(a request CSV)"
             )
         _check_input_file(dem.file, "demand.file", at)
+
+
+def _check_prebooking_lead(dem: DemandConfig, blame: Callable[..., str]) -> None:
+    """The lead-time model's keys fit together (see ``demand.prebooking_lead``)."""
+    lead = dem.prebooking_lead
+    if lead in ("uniform", "lognormal") and dem.prebooking_lead_max < dem.prebooking_lead_min:
+        raise ConfigError(
+            f"{blame('demand.prebooking_lead_max', 'demand.prebooking_lead_min')}"
+            f"demand.prebooking_lead_max = {dem.prebooking_lead_max:g} must be >= "
+            f"demand.prebooking_lead_min = {dem.prebooking_lead_min:g}"
+        )
+    if lead == "lognormal" and dem.prebooking_lead_min <= 0:
+        raise ConfigError(
+            f"{blame('demand.prebooking_lead_min', 'demand.prebooking_lead')}demand.prebooking_lead = "
+            "lognormal needs demand.prebooking_lead_min > 0 (the logarithm of 0 is undefined); "
+            "use uniform for lead times from 0"
+        )
+    if lead == "file" and (dem.source != "file" or dem.prebooking_share > 0):
+        raise ConfigError(
+            f"{blame('demand.prebooking_lead', 'demand.source', 'demand.prebooking_share')}"
+            "demand.prebooking_lead = file takes the request_time column of the pre-booked rows of "
+            "demand.file: it needs demand.source: file and demand.prebooking_share: 0 (the file's kinds)"
+        )
 
 
 def _check_input_file(path: Path, key: str, at: Any) -> None:

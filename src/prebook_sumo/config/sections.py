@@ -140,6 +140,24 @@ class DemandConfig:
         "window is applied (e.g. 0.1 of a whole day's trips: one of the seed study's 10 % request sets)",
         **_range(0, 1, lo_open=True),
     )
+    prebooking_lead: Literal["day_before", "uniform", "lognormal", "file"] = _f(
+        "day_before",
+        "when a pre-booking is made: day_before = known before the run (request time 0, planned "
+        "offline at the start); uniform / lognormal = a lead time drawn per request between "
+        "prebooking_lead_min and prebooking_lead_max before its earliest pick-up (by its own stream "
+        "of the demand seed; lognormal: median = their geometric mean, +-2 sigma = the bounds, "
+        "clipped to them); file = the request_time column of demand.file (needs "
+        "prebooking_share: 0). A pre-booking made after simulation.start is answered in the batch "
+        "it arrives in",
+    )
+    prebooking_lead_min: float = _f(
+        900.0, "shortest lead time of prebooking_lead uniform / lognormal [s]", **_range(0, WEEK)
+    )
+    prebooking_lead_max: float = _f(
+        43_200.0,
+        "longest lead time of prebooking_lead uniform / lognormal [s]; >= prebooking_lead_min",
+        **_range(0, WEEK),
+    )
     synthetic: SyntheticDemandConfig = field(default_factory=SyntheticDemandConfig)
 
 
@@ -202,6 +220,14 @@ class OperatorConfig:
     )
     repositioning_period: float = _f(
         600.0, "time between repositioning rounds [s]", **_range(0, WEEK, lo_open=True)
+    )
+    reoptimization_period: float = _f(
+        3600.0,
+        "dynamic pre-booking: seconds between re-optimizations of the not-yet-revealed part of the "
+        "day's plan by the configured prebooking planner, run only when pre-bookings made during the "
+        "day were inserted into it since the last one (kept only if it serves every accepted request "
+        "at a lower objective); 0 = never",
+        **_range(0, WEEK),
     )
     alonso_mora: AlonsoMoraConfig = field(default_factory=AlonsoMoraConfig)
     fbo: FboConfig = field(default_factory=FboConfig)

@@ -7,7 +7,8 @@ column             meaning
 =================  =====================================================================
 id                 unique request id: letters, digits and ``_ . : -`` only
 kind               ``on_demand`` or ``prebooked``
-request_time       when the operator learns of the request [s of day]; must be 0 for pre-bookings
+request_time       when the operator learns of the request [s of day]; 0 for pre-bookings, or
+                   any time up to earliest_pickup with ``demand.prebooking_lead: file``
 earliest_pickup    earliest pick-up time t_e [s of day]; = request_time for on-demand
 origin_edge        SUMO edge id of the pick-up
 origin_pos         offset on that edge [m]
@@ -96,10 +97,13 @@ def decode_text(raw: bytes, where: str) -> str:
         ) from None
 
 
-def read_requests(path: Path, *, edge_lengths: dict[str, float] | None = None) -> list[Request]:
+def read_requests(
+    path: Path, *, edge_lengths: dict[str, float] | None = None, prebooking_times: bool = False
+) -> list[Request]:
     """Read and validate a request CSV. With ``edge_lengths`` (edge id -> length) every
-    edge must exist and every offset must lie on its edge. Line numbers in messages are the
-    file's own (blank lines counted)."""
+    edge must exist and every offset must lie on its edge. ``prebooking_times``: a
+    pre-booked row may have any request time up to its earliest pick-up (else it must be 0).
+    Line numbers in messages are the file's own (blank lines counted)."""
     if path.is_dir():
         raise DemandError(f"request file {path} is a folder, not a file")
     if not path.is_file():
@@ -134,7 +138,8 @@ def read_requests(path: Path, *, edge_lengths: dict[str, float] | None = None) -
                     f"request file {path}, line {line}: {len(values)} values but the header has "
                     f"{len(header)} columns"
                 )
-            req = _parse_row(path, line, dict(zip(header, values, strict=True)), edge_lengths)
+            row = dict(zip(header, values, strict=True))
+            req = _parse_row(path, line, row, edge_lengths, prebooking_times)
             if req.id in seen:
                 raise DemandError(f"request file {path}, line {line}: duplicate id {req.id!r}")
             seen.add(req.id)
@@ -146,7 +151,9 @@ def read_requests(path: Path, *, edge_lengths: dict[str, float] | None = None) -
     return sorted(out, key=lambda r: (r.request_time, r.earliest_pickup, r.id))
 
 
-def _parse_row(path: Path, line: int, row: dict[str, str], edges: dict[str, float] | None) -> Request:
+def _parse_row(
+    path: Path, line: int, row: dict[str, str], edges: dict[str, float] | None, prebooking_times: bool
+) -> Request:
     where = f"request file {path}, line {line}"
 
     def num(col: str) -> float:
@@ -171,13 +178,17 @@ def _parse_row(path: Path, line: int, row: dict[str, str], edges: dict[str, floa
         )
     t_i, t_e = num("request_time"), num("earliest_pickup")
     if t_e < t_i:
-        raise DemandError(f"{where}: earliest_pickup {t_e:g} is before request_time {t_i:g}")
+        raise DemandError(
+            f"{where}: earliest_pickup {t_e:g} is before request_time {t_i:g}; a request is made at "
+            "or before its earliest pick-up"
+        )
     if kind is RequestKind.ON_DEMAND and t_e != t_i:
         raise DemandError(f"{where}: an on_demand request needs earliest_pickup = request_time")
-    if kind is RequestKind.PREBOOKED and t_i != 0:
+    if kind is RequestKind.PREBOOKED and t_i != 0 and not prebooking_times:
         raise DemandError(
-            f"{where}: a prebooked request needs request_time 0, got {t_i:g}: every pre-booking is "
-            "known before the run and planned at its start (a booking made during the run is on_demand)"
+            f"{where}: a prebooked request needs request_time 0, got {t_i:g}: with demand.prebooking_lead "
+            "day_before every pre-booking is known before the run; set demand.prebooking_lead: file to "
+            "use the file's request times"
         )
     positions = []
     for side in ("origin", "destination"):

@@ -11,6 +11,12 @@ It owns the answers given to customers and wraps the pure planners chosen in the
   constraint (a candidate must still reach it by its planned time) and the stops from it
   on are hidden from the online step and stay as planned.
 
+A pre-booking made during the day (``demand.prebooking_lead``) is answered in the batch it
+arrives in: by the online assignment if its earliest pick-up falls in the revealed part
+(``<= t + T_rev``), else by insertion into the not-yet-revealed tails, which the pre-booking
+planner re-optimizes every ``operator.reoptimization_period`` after such insertions (see
+:mod:`prebook_sumo.planning.dynamic_prebooking`).
+
 Before planning, the limits of accepted requests whose promise SUMO's real traffic has
 already broken are widened to what their current plan achieves (see
 :func:`~prebook_sumo.planning.schedule.relax_to_plan`) and such requests are pinned to their
@@ -39,6 +45,7 @@ from prebook_sumo.model import (
     VehicleState,
 )
 from prebook_sumo.network.oracle import NetworkOracle
+from prebook_sumo.planning.dynamic_prebooking import DynamicPrebooking
 from prebook_sumo.planning.interfaces import (
     OfflineResult,
     OnlineAssigner,
@@ -184,6 +191,7 @@ class OperatorTimings:
 
     offline_seconds: float = 0.0
     reposition_seconds: float = 0.0
+    dynamic_seconds: float = 0.0  # pre-bookings made during the day: insertion + re-optimization
     build_seconds: float = 0.0
     solve_seconds: float = 0.0
     batch_seconds: list[float] = field(default_factory=list)
@@ -258,6 +266,13 @@ class Operator:
         self.trips: dict[RequestId, TripSpec] = {}
         self.timings = OperatorTimings()
         self.record: Callable[[OnlineProblem], None] | None = None
+        self.dynamic = DynamicPrebooking(
+            lambda: self._prebooking_factory(config),
+            oracle,
+            params,
+            n_vehicles=config.operator.insertion.n_insert_max_v,
+            period=config.operator.reoptimization_period,
+        )
 
     def add_trips(self, trips: Sequence[TripSpec]) -> None:
         for trip in trips:
@@ -310,6 +325,15 @@ class Operator:
     ) -> OnlineDecision:
         t0 = time.perf_counter()
         op = self.config.operator
+        later = [
+            r
+            for r in new
+            if self.trips[r].request.kind is RequestKind.PREBOOKED
+            and self.trips[r].earliest_pickup > t + op.t_rev
+        ]
+        if later:
+            later_set = set(later)
+            new = [r for r in new if r not in later_set]
         trips = dict(self.trips)
         states: list[VehicleState] = []
         visible: dict[VehicleId, Schedule] = {}
@@ -336,6 +360,10 @@ class Operator:
         decision = self.online(problem, self.oracle, self.params)
         full = {vid: tuple(decision.plans[vid]) + tails[vid] for vid in visible}
         _check_decision(problem, decision, full)
+        if later or self.dynamic.reoptimization_due(t):
+            t1 = time.perf_counter()
+            decision, full = self.dynamic.answer(t, problem, decision, tails, [self.trips[r] for r in later])
+            self.timings.dynamic_seconds += time.perf_counter() - t1
         st, tm = decision.stats, self.timings
         tm.build_seconds += st.build_seconds
         tm.solve_seconds += st.solve_seconds

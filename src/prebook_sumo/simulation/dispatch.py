@@ -1,6 +1,8 @@
 """The operator's side of the loop: ask it, record its answers, hand its plans to SUMO.
 
-Pre-bookings are planned once at the start, on-demand requests in a batch every Δt, idle
+Pre-bookings known at the start are planned once then; on-demand requests and
+pre-bookings made during the day (``demand.prebooking_lead``) in the batch every Δt they
+arrive in; idle
 vehicles repositioned every period. Each answer goes into the request ledger (accepted,
 rejected, assigned to a vehicle); a plan that changed goes to SUMO through the stop
 service at once, or when the service in progress at its vehicle ends.
@@ -58,11 +60,17 @@ class Dispatch:
         self.operator, self.ledger, self.vehicles, self.service = operator, ledger, vehicles, service
         self.count, self.say = count, say
         self.repositioned_for: set[RequestId] = set()
+        self.planned_offline: set[RequestId] = set()  # answered at the start, not in a batch
         self.reposition_log: list[RepositionRow] = []  # repositionings.csv (for the report)
 
     def prebook(self, t: float) -> None:
-        """Plan every pre-booking at the start (the offline planner)."""
-        pre = [tr for tr in self.trips.values() if tr.request.kind is RequestKind.PREBOOKED]
+        """Plan every pre-booking made by ``t`` at the start (the offline planner)."""
+        pre = [
+            tr
+            for tr in self.trips.values()
+            if tr.request.kind is RequestKind.PREBOOKED and tr.request.request_time <= t
+        ]
+        self.planned_offline = {tr.id for tr in pre}
         if not pre:
             return
         states = [self.service.state(v, t) for v in self.vehicles.values()]
@@ -80,6 +88,7 @@ class Dispatch:
 
     def answer(self, t: float, new: list[RequestId]) -> None:
         """One batch: the requests asked since the last one, on every vehicle's state now."""
+        new = [rid for rid in new if rid not in self.planned_offline]
         states = [self.service.state(v, t) for v in self.vehicles.values()]
         plans = {v.id: tuple(v.queue) for v in self.vehicles.values()}
         for rid in new:

@@ -38,9 +38,11 @@ class RunResult:
 @dataclass
 class Agenda:
     """When the loop does what: a batch every Δt (the on-demand requests asked since the
-    last one), repositioning every period, the speed factor every hour."""
+    last one, and the pre-bookings made since then: those with a request time after 0; the
+    dispatch skips the ones it planned offline at the start), repositioning every period,
+    the speed factor every hour."""
 
-    online: list[TripSpec]  # on-demand trips by request time
+    online: list[TripSpec]  # trips answered in batches, by request time
     delta_t: float
     repositioning_period: float | None  # None: no repositioning
     cursor: int = 0
@@ -51,7 +53,7 @@ class Agenda:
     @classmethod
     def of(cls, trips: Iterable[TripSpec], op: OperatorConfig) -> Agenda:
         online = sorted(
-            (t for t in trips if t.request.kind is RequestKind.ON_DEMAND),
+            (t for t in trips if t.request.kind is RequestKind.ON_DEMAND or t.request.request_time > 0),
             key=lambda t: (t.request.request_time, t.id),
         )
         return cls(online, op.delta_t, op.repositioning_period if op.repositioning else None)
@@ -71,7 +73,7 @@ class Agenda:
         return t >= self.next_batch
 
     def asked_by(self, t: float) -> list[RequestId]:
-        """The on-demand requests asked since the last batch; schedules the next batch."""
+        """The requests asked since the last batch; schedules the next batch."""
         new = []
         while self.cursor < len(self.online) and self.online[self.cursor].request.request_time <= t:
             new.append(self.online[self.cursor].id)
