@@ -189,6 +189,23 @@ CASES: list[Case] = [
         "set_nan_detour", r"--set service\.max_detour = nan must be a finite", "service.max_detour=.nan"
     ),
     override("set_nan_wait", r"--set service\.max_wait = nan must be a finite", "service.max_wait=.nan"),
+    override(
+        "set_prebooking_lead_value",
+        r"--set demand\.prebooking_lead = 'weekly' is not allowed; choose one of day_before, uniform",
+        "demand.prebooking_lead=weekly",
+    ),
+    override(
+        "set_prebooking_lead_max_below_min",
+        r"--set demand\.prebooking_lead_max: demand\.prebooking_lead_max = 60 must be >= "
+        r"demand\.prebooking_lead_min = 900",
+        "demand.prebooking_lead=uniform",
+        "demand.prebooking_lead_max=60",
+    ),
+    override(
+        "set_prebooking_lead_file_synthetic",
+        r"--set demand\.prebooking_lead: demand\.prebooking_lead = file .* needs demand\.source: file",
+        "demand.prebooking_lead=file",
+    ),
     override("set_inf_wait", r"--set service\.max_wait = inf must be a finite", "service.max_wait=.inf"),
     override("set_inf_end", r"--set simulation\.end = inf must be a finite", "simulation.end=.inf"),
     override("set_nan_end", r"--set simulation\.end = nan must be a finite", "simulation.end=.nan"),
@@ -308,6 +325,18 @@ CASES: list[Case] = [
         "dem_pickup_before_request",
         r"line 2: earliest_pickup 5 is before request_time 10",
         "a,prebooked,10,5,A6A7,5,C20C21,5\n",
+    ),
+    demand(
+        "dem_prebooked_request_after_pickup",
+        r"req\.csv, line 2: earliest_pickup 1000 is before request_time 1200; a request is made at or before",
+        "p,prebooked,1200,1000,A6A7,5,C20C21,5\n",
+        extra=["--set", "demand.prebooking_lead=file"],
+    ),
+    demand(
+        "dem_prebooked_request_time_nan",
+        r"req\.csv, line 2: column request_time = 'nan' must be a finite number >= 0",
+        "p,prebooked,nan,1000,A6A7,5,C20C21,5\n",
+        extra=["--set", "demand.prebooking_lead=file"],
     ),
     demand(
         "dem_unknown_edge",

@@ -274,7 +274,7 @@ def test_reoptimization_keeps_a_plan_it_cannot_improve():
 
 def _operator(*sets: str) -> Operator:
     cfg = load_config(DEMO_CONFIG, ["operator.online=insertion", "operator.prebooking=insertion", *sets])
-    return Operator(cfg, ORACLE, PARAMS)  # type: ignore[arg-type]
+    return Operator(cfg, ORACLE, PARAMS)
 
 
 @pytest.mark.parametrize("seed", range(4))

@@ -207,7 +207,7 @@ def load_demand(cfg: Config, network: SumoNetwork) -> tuple[list[Request], Deman
     else:
         lengths = {e: float(network.length[i]) for i, e in enumerate(network.edge_ids)}
         loaded = read_requests(
-            dem.file, edge_lengths=lengths, prebooking_times=dem.prebooking_lead == LeadModel.FILE
+            dem.file, edge_lengths=lengths, prebooking_times=LeadModel(dem.prebooking_lead) is LeadModel.FILE
         )
     sampled = sub_sample(loaded, dem.sample_share, rng)
     window = split_window(sampled, sim.start, sim.end)

@@ -348,6 +348,9 @@ class CoSimulation:
             dem.source == "file" or dem.sample_share < 1 or dem.seed is not None
         ):  # what was loaded, sampled, left outside the window (synthetic runs: nothing to say)
             out["demand"] = self.scenario.demand.to_json()
+        if dem.prebooking_lead != "day_before":  # pre-bookings made during the run
+            made = self.scenario.demand.dynamic_prebooked if self.scenario.demand is not None else None
+            out["dynamic_prebooking"] = {"made_during_run": made} | self.operator.dynamic.counts()
         if self.lost_vehicles:  # vehicle → the time SUMO removed it
             out["lost_vehicles"] = dict(self.lost_vehicles)
         if self.background is not None:
