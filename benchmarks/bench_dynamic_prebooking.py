@@ -10,7 +10,8 @@ fleet) through SUMO, audits each run and prints one row per run: requests, pre-b
 how many of them were made during the run, served (all and as a share of the day-before
 run of the same share), pre-bookings accepted, on-demand served, whether every pre-booking
 made during the run was answered in the batch it arrived in (answer time - request time in
-[0, Δt)), the audit and the wall time. Runs are kept in ``--output``.
+[0, Δt)), the audit, the batches whose solver hit its time limit (their decisions depend on
+the machine's load) and the wall time. Runs are kept in ``--output``.
 """
 
 from __future__ import annotations
@@ -40,6 +41,7 @@ COLUMNS = (
     "on_demand_served",
     "answered_in_batch",
     "audit",
+    "suboptimal_batches",
     "wall_s",
 )
 
@@ -64,6 +66,7 @@ def one_run(config: Path, overrides: list[str], out: Path) -> dict[str, object]:
         "on_demand_served": int(((req.kind == "on_demand") & (req.status == "served")).sum()),
         "answered_in_batch": bool(((delay >= 0) & (delay < cfg.operator.delta_t)).all()),
         "audit": "passed" if report.strict_ok else ("integrity ok" if report.ok else "FAILED"),
+        "suboptimal_batches": kpis.get("suboptimal_batches", 0),  # solver time limit hit: load-dependent
         "wall_s": round(wall),
         "dynamic": kpis.get("dynamic_prebooking", {}),
     }

@@ -325,15 +325,10 @@ class Operator:
     ) -> OnlineDecision:
         t0 = time.perf_counter()
         op = self.config.operator
-        later = [
-            r
-            for r in new
-            if self.trips[r].request.kind is RequestKind.PREBOOKED
-            and self.trips[r].earliest_pickup > t + op.t_rev
-        ]
+        # pre-bookings made now for beyond the revealed part go to the standing plan
+        later = [r for r in new if self.dynamic.beyond(self.trips[r], t + op.t_rev)]
         if later:
-            later_set = set(later)
-            new = [r for r in new if r not in later_set]
+            new = [r for r in new if r not in set(later)]
         trips = dict(self.trips)
         states: list[VehicleState] = []
         visible: dict[VehicleId, Schedule] = {}
