@@ -66,7 +66,7 @@ def one_run(config: Path, overrides: list[str], out: Path) -> dict[str, object]:
         "on_demand_served": int(((req.kind == "on_demand") & (req.status == "served")).sum()),
         "answered_in_batch": bool(((delay >= 0) & (delay < cfg.operator.delta_t)).all()),
         "audit": "passed" if report.strict_ok else ("integrity ok" if report.ok else "FAILED"),
-        "suboptimal_batches": kpis.get("suboptimal_batches", 0),  # solver time limit hit: load-dependent
+        "suboptimal_batches": kpis["wall_seconds"].get("suboptimal_batches", 0),  # load-dependent
         "wall_s": round(wall),
         "dynamic": kpis.get("dynamic_prebooking", {}),
     }
