@@ -247,7 +247,14 @@ class CoSimulation:
         if self.service is not None:
             self.service.flush()  # services still in progress at the end
         odometers = final_odometers(self.session, self.vehicles)
-        extra = extra_kpis(self.times, self.scenario, self.lost_vehicles, self.background, self.session)
+        extra = extra_kpis(
+            self.times,
+            self.scenario,
+            self.lost_vehicles,
+            self.background,
+            self.session,
+            self.operator.dynamic,
+        )
         self.close()
         for done in self.after_close:
             done()

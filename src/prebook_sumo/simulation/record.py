@@ -28,6 +28,7 @@ from prebook_sumo.sumo.background import BackgroundDemand
 from prebook_sumo.sumo.session import SumoSession
 
 if TYPE_CHECKING:
+    from prebook_sumo.planning.dynamic_prebooking import DynamicPrebooking
     from prebook_sumo.scenario import Scenario
     from prebook_sumo.simulation.ledger import Ledger
     from prebook_sumo.simulation.times import TimesUpdater
@@ -50,9 +51,11 @@ class RunResult:
 @dataclass
 class Agenda:
     """When the loop does what: a batch every Δt (the on-demand requests asked since the
-    last one), repositioning every period, the speed factor every hour."""
+    last one, and the pre-bookings made since then: those with a request time after 0; the
+    dispatch skips the ones it planned offline at the start), repositioning every period,
+    the speed factor every hour."""
 
-    online: list[TripSpec]  # on-demand trips by request time
+    online: list[TripSpec]  # trips answered in batches, by request time
     delta_t: float
     repositioning_period: float | None  # None: no repositioning
     cursor: int = 0
@@ -63,7 +66,7 @@ class Agenda:
     @classmethod
     def of(cls, trips: Iterable[TripSpec], op: OperatorConfig) -> Agenda:
         online = sorted(
-            (t for t in trips if t.request.kind is RequestKind.ON_DEMAND),
+            (t for t in trips if t.request.kind is RequestKind.ON_DEMAND or t.request.request_time > 0),
             key=lambda t: (t.request.request_time, t.id),
         )
         return cls(online, op.delta_t, op.repositioning_period if op.repositioning else None)
@@ -83,7 +86,7 @@ class Agenda:
         return t >= self.next_batch
 
     def asked_by(self, t: float) -> list[RequestId]:
-        """The on-demand requests asked since the last batch; schedules the next batch."""
+        """The requests asked since the last batch; schedules the next batch."""
         new = []
         while self.cursor < len(self.online) and self.online[self.cursor].request.request_time <= t:
             new.append(self.online[self.cursor].id)
@@ -188,15 +191,19 @@ def extra_kpis(
     lost_vehicles: Mapping[VehicleId, float],
     background: BackgroundDemand | None,
     session: SumoSession | None,
+    dynamic: DynamicPrebooking | None = None,
 ) -> dict[str, Any]:
     """The sections of ``kpis.json`` besides the tables: travel-time updates, the demand
-    loaded, vehicles SUMO removed, the background demand."""
+    loaded, pre-bookings made during the run, vehicles SUMO removed, the background demand."""
     out = times.kpis() if times is not None else {}
     dem = scenario.cfg.demand
     if scenario.demand is not None and (
         dem.source == "file" or dem.sample_share < 1 or dem.seed is not None
     ):  # what was loaded, sampled, left outside the window (synthetic runs: nothing to say)
         out["demand"] = scenario.demand.to_json()
+    if dem.prebooking_lead != "day_before" and dynamic is not None:  # pre-bookings made during the run
+        made = scenario.demand.dynamic_prebooked if scenario.demand is not None else None
+        out["dynamic_prebooking"] = {"made_during_run": made} | dynamic.counts()
     if lost_vehicles:  # vehicle → the time SUMO removed it
         out["lost_vehicles"] = dict(lost_vehicles)
     if background is not None:
