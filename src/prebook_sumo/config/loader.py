@@ -254,6 +254,16 @@ def _check_cross_fields(cfg: Config, ctx: _Ctx) -> None:
                 "(a request CSV)"
             )
         _check_input_file(dem.file, "demand.file", at)
+    fc = op.forecast
+    if fc.method == "ghosts":
+        if fc.file is not None:
+            _check_input_file(fc.file, "operator.forecast.file", at)
+        elif dem.source != "synthetic":
+            raise ConfigError(
+                f"{blame('operator.forecast.method', 'operator.forecast.file', 'demand.source')}"
+                "operator.forecast.method = ghosts with demand.source = file needs operator.forecast.file "
+                "(a request CSV of another day, e.g. written by `prebook-sumo demand` with another seed)"
+            )
 
 
 def _check_input_file(path: Path, key: str, at: Any) -> None:

@@ -1,10 +1,11 @@
 """The config sections of the planners (``operator.alonso_mora``, ``operator.fbo``,
-``operator.insertion``, ``operator.lns``), part of the schema of
+``operator.insertion``, ``operator.lns``, ``operator.forecast``), part of the schema of
 :mod:`prebook_sumo.config.sections`."""
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Literal
 
 from prebook_sumo.config.fields import DAY, _f, _range
@@ -116,4 +117,33 @@ class LnsConfig:
     )
     cooling: float = _f(
         0.999, "acceptance=annealing: temperature factor per round", **_range(0, 1, lo_open=True)
+    )
+
+
+@dataclass(frozen=True)
+class ForecastConfig:
+    method: Literal["none", "ghosts"] = _f(
+        "none",
+        "on-demand forecast in offline planning: none, or ghosts (on-demand customers sampled from "
+        "the forecast are planned with the pre-bookings, then removed; the real pre-bookings keep "
+        "the shaped schedules, and every pre-booking the plain plan accepts stays accepted)",
+    )
+    file: Path | None = _f(
+        None,
+        "method=ghosts: request CSV the forecast is sampled from, another day than the simulated one "
+        "(e.g. `prebook-sumo demand --empirical` with another --seed: the month's hour x zone OD "
+        "distribution); none = the synthetic generator with forecast.seed (demand.source synthetic)",
+    )
+    ghost_share: float = _f(
+        0.5,
+        "method=ghosts: ghosts per on-demand customer the forecast expects in the simulated window "
+        "(its trips x (1 - demand.prebooking_share) x demand.sample_share)",
+        **_range(0, 10),
+    )
+    seed: int = _f(1, "method=ghosts: seed of the ghost sample", **_range(0, 2**31 - 1))
+    reinsert_vehicles: int = _f(
+        50,
+        "method=ghosts: nearest vehicles (by expected position) tried when a pre-booking the ghosts "
+        "displaced is inserted back",
+        **_range(1, 100_000),
     )

@@ -14,7 +14,13 @@ from pathlib import Path
 from typing import Any, Literal
 
 from prebook_sumo.config.fields import DAY, WEEK, _f, _range
-from prebook_sumo.config.planners import AlonsoMoraConfig, FboConfig, InsertionConfig, LnsConfig
+from prebook_sumo.config.planners import (
+    AlonsoMoraConfig,
+    FboConfig,
+    ForecastConfig,
+    InsertionConfig,
+    LnsConfig,
+)
 from prebook_sumo.model import ServiceParams
 
 
@@ -207,6 +213,7 @@ class OperatorConfig:
     fbo: FboConfig = field(default_factory=FboConfig)
     insertion: InsertionConfig = field(default_factory=InsertionConfig)
     lns: LnsConfig = field(default_factory=LnsConfig)
+    forecast: ForecastConfig = field(default_factory=ForecastConfig)
 
 
 @dataclass(frozen=True)

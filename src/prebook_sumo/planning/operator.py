@@ -47,6 +47,7 @@ from prebook_sumo.planning.interfaces import (
     PrebookingPlanner,
 )
 from prebook_sumo.planning.offline.fbo import FboPlanner
+from prebook_sumo.planning.offline.forecast import with_forecast
 from prebook_sumo.planning.offline.insertion import InsertionPlanner
 from prebook_sumo.planning.online.alonso_mora import AlonsoMoraAssigner
 from prebook_sumo.planning.online.insertion import InsertionAssigner
@@ -254,7 +255,7 @@ class Operator:
         self.oracle = oracle
         self.params = params
         self.online = ONLINE[config.operator.online](config)
-        self._prebooking_factory = PREBOOKING[config.operator.prebooking]
+        self._prebooking_factory = with_forecast(PREBOOKING[config.operator.prebooking])
         self.trips: dict[RequestId, TripSpec] = {}
         self.timings = OperatorTimings()
         self.record: Callable[[OnlineProblem], None] | None = None

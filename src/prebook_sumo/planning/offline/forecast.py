@@ -1,0 +1,208 @@
+"""Forecast-aware offline planning: ghost requests shape the pre-booking plan.
+
+:class:`ForecastPlanner` wraps any :class:`~prebook_sumo.planning.interfaces.PrebookingPlanner`
+(insertion, FBO, LNS). Ghosts — on-demand customers sampled from a forecast (see
+:mod:`prebook_sumo.data.forecast`) — are planned *together with* the pre-bookings, so the
+real pre-bookings are assigned and ordered as if the fleet also had to serve the demand
+expected around them; then the ghosts are removed and the real schedules kept.
+
+Why ghosts rather than reserved capacity per zone and hour: a reservation can only refuse
+pre-bookings (the binding answers would get worse) and needs a capacity model per zone;
+ghosts change only *how* the accepted pre-bookings are served, any planner can take them
+unchanged, and removing them cannot make the planner's own answers worse (see below).
+
+Why the real pre-bookings keep priority although every planner pays one reward ``P`` per
+served request (the planners' objective has no per-request reward, and the FBO bundles' cost
+is shared with the online step): the wrapper enforces it instead of the objective.
+
+1. The plain plan (the wrapped planner on the pre-bookings alone) is the reference.
+2. The joint plan (pre-bookings + ghosts) is stripped of its ghosts. Removing stops can, in
+   rare cases, make a schedule infeasible (a passenger picked up earlier may then wait
+   longer on board at a later pick-up); such a vehicle is rebuilt by insertion of its own
+   pre-bookings, in order of earliest pick-up.
+3. Every pre-booking not in the stripped plan (rejected for a ghost, or left out by the
+   rebuild) is inserted back at its cheapest feasible place, the plain plan's accepted ones
+   first.
+4. The shaped plan is used only if it accepts every pre-booking the plain plan accepts;
+   otherwise the plain plan is returned. Either way the result passes the offline audit
+   (:func:`~prebook_sumo.planning.offline.common.audit`): never an infeasible plan, never a
+   pre-booking refused that the plain planner accepts.
+"""
+
+from __future__ import annotations
+
+import heapq
+import logging
+import time
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass
+
+from prebook_sumo.config import Config, ForecastConfig
+from prebook_sumo.data.forecast import ghost_requests, is_ghost
+from prebook_sumo.model import Request, RequestId, ServiceParams, StopKind, TripSpec, VehicleState
+from prebook_sumo.network.oracle import NetworkOracle
+from prebook_sumo.planning.interfaces import OfflineResult, PrebookingPlanner
+from prebook_sumo.planning.offline.common import audit, check_inputs, sort_key
+from prebook_sumo.planning.offline.insertion import VehiclePlan, fast_best_insertion
+from prebook_sumo.planning.schedule import Insertion, Schedule, evaluate, make_trip
+
+log = logging.getLogger(__name__)
+
+GhostSource = Callable[[NetworkOracle], Sequence[Request]]
+"""Gives the ghosts for a planning call (from the oracle's network, e.g. its edges)."""
+
+
+@dataclass(frozen=True)
+class ForecastStats:
+    """What the last call did, for logs, tests and the measurement."""
+
+    ghosts: int = 0
+    ghosts_planned: int = 0  # ghosts the joint plan served
+    plain_accepted: int = 0
+    joint_accepted: int = 0  # real pre-bookings the joint plan served
+    rebuilt_vehicles: int = 0  # stripped schedules that were infeasible and rebuilt
+    reinserted: int = 0  # pre-bookings inserted back after the ghosts were removed
+    shaped_accepted: int = 0
+    used: str = "plain"  # "shaped" or "plain"
+    plain_objective: float = 0.0
+    shaped_objective: float = 0.0
+
+
+class ForecastPlanner:
+    """A pre-booking planner that shapes ``base``'s plan with ghosts (module docstring).
+
+    ``ghosts`` gives the ghost requests (ids must not clash with the pre-bookings');
+    ``reinsert_vehicles`` nearest vehicles by expected position are tried per pre-booking
+    inserted back. Deterministic when ``base`` and ``ghosts`` are.
+    """
+
+    def __init__(self, base: PrebookingPlanner, ghosts: GhostSource, *, reinsert_vehicles: int = 50) -> None:
+        self.base = base
+        self.ghosts = ghosts
+        self.reinsert_vehicles = reinsert_vehicles
+        self.last_stats = ForecastStats()
+
+    def __repr__(self) -> str:
+        return f"ForecastPlanner({self.base!r}, reinsert_vehicles={self.reinsert_vehicles})"
+
+    def __call__(
+        self,
+        trips: Sequence[TripSpec],
+        vehicles: Sequence[VehicleState],
+        oracle: NetworkOracle,
+        params: ServiceParams,
+    ) -> OfflineResult:
+        start = time.perf_counter()
+        by_id = check_inputs(trips, vehicles)
+        plain = self.base(trips, vehicles, oracle, params)
+        ghosts = [make_trip(r, oracle, params) for r in self.ghosts(oracle)]
+        clash = sorted(g.id for g in ghosts if g.id in by_id or not is_ghost(g.id))
+        if clash:
+            raise ValueError(f"ghost id(s) {clash[:3]} clash with pre-bookings or lack the ghost prefix")
+        if not ghosts or not trips:
+            self.last_stats = ForecastStats(
+                plain_accepted=len(plain.accepted), plain_objective=plain.objective
+            )
+            return _with_runtime(plain, time.perf_counter() - start)
+        joint = self.base([*trips, *ghosts], vehicles, oracle, params)
+        plans, rebuilt, left_out = _strip(joint.schedules, vehicles, by_id, oracle, params)
+        pool = (set(by_id) - {r for r in joint.accepted if r in by_id}) | left_out
+        order = sorted(pool, key=lambda r: (r not in plain.accepted, sort_key(by_id[r])))
+        reinserted = 0
+        for rid in order:
+            reinserted += self._insert(plans, by_id[rid], by_id, oracle, params)
+        shaped = audit({p.vehicle.id: p.stops for p in plans}, by_id, vehicles, oracle, params, 0.0)
+        use_shaped = plain.accepted <= shaped.accepted
+        self.last_stats = ForecastStats(
+            ghosts=len(ghosts),
+            ghosts_planned=sum(is_ghost(r) for r in joint.accepted),
+            plain_accepted=len(plain.accepted),
+            joint_accepted=sum(r in by_id for r in joint.accepted),
+            rebuilt_vehicles=rebuilt,
+            reinserted=reinserted,
+            shaped_accepted=len(shaped.accepted),
+            used="shaped" if use_shaped else "plain",
+            plain_objective=plain.objective,
+            shaped_objective=shaped.objective,
+        )
+        log.info("forecast ghosts: %s", self.last_stats)
+        return _with_runtime(shaped if use_shaped else plain, time.perf_counter() - start)
+
+    def _insert(
+        self,
+        plans: list[VehiclePlan],
+        trip: TripSpec,
+        trips: Mapping[RequestId, TripSpec],
+        oracle: NetworkOracle,
+        params: ServiceParams,
+    ) -> bool:
+        """Insert ``trip`` at its cheapest feasible place in the nearest vehicles' plans."""
+        origin, t_e = trip.request.origin, trip.earliest_pickup
+        near = heapq.nsmallest(
+            min(self.reinsert_vehicles, len(plans)),
+            range(len(plans)),
+            key=lambda i: (oracle.travel_time(plans[i].expected_position(t_e), origin, t_e), i),
+        )
+        best: tuple[float, int, Insertion] | None = None
+        for i in near:
+            ins = fast_best_insertion(plans[i], trip, trips, oracle, params)
+            if ins is not None and (best is None or (ins.delta, i) < best[:2]):
+                best = (ins.delta, i, ins)
+        if best is None:
+            return False
+        _, i, ins = best
+        plans[i] = VehiclePlan.build(plans[i].vehicle, ins.schedule, trips, oracle, params)
+        return True
+
+
+def _strip(
+    schedules: Mapping[str, Schedule],
+    vehicles: Sequence[VehicleState],
+    trips: Mapping[RequestId, TripSpec],
+    oracle: NetworkOracle,
+    params: ServiceParams,
+) -> tuple[list[VehiclePlan], int, set[RequestId]]:
+    """Each vehicle's joint schedule without its ghosts; an infeasible one is rebuilt by
+    insertion of its pre-bookings (in order of earliest pick-up). Returns the plans, how
+    many were rebuilt, and the pre-bookings a rebuild could not place."""
+    plans: list[VehiclePlan] = []
+    rebuilt = 0
+    left_out: set[RequestId] = set()
+    for v in vehicles:
+        stops = tuple(s for s in schedules.get(v.id, ()) if not is_ghost(s.request_id))
+        if evaluate(v, stops, trips, oracle, params).feasible:
+            plans.append(VehiclePlan.build(v, stops, trips, oracle, params))
+            continue
+        rebuilt += 1
+        plan = VehiclePlan.build(v, (), trips, oracle, params)
+        own = sorted((trips[s.request_id] for s in stops if s.kind is StopKind.PICKUP), key=sort_key)
+        for trip in own:
+            ins = fast_best_insertion(plan, trip, trips, oracle, params)
+            if ins is None:
+                left_out.add(trip.id)
+            else:
+                plan = VehiclePlan.build(v, ins.schedule, trips, oracle, params)
+        plans.append(plan)
+    return plans, rebuilt, left_out
+
+
+def _with_runtime(result: OfflineResult, runtime: float) -> OfflineResult:
+    return OfflineResult(result.schedules, result.accepted, result.rejected, result.objective, runtime)
+
+
+def with_forecast(
+    factory: Callable[[Config], PrebookingPlanner],
+) -> Callable[[Config], PrebookingPlanner]:
+    """The operator's factory hook: ``factory``'s planner, wrapped in a
+    :class:`ForecastPlanner` when ``operator.forecast.method`` is ``ghosts``."""
+
+    def make(cfg: Config) -> PrebookingPlanner:
+        base = factory(cfg)
+        fc: ForecastConfig = cfg.operator.forecast
+        if fc.method == "none":
+            return base
+        return ForecastPlanner(
+            base, lambda oracle: ghost_requests(cfg, oracle), reinsert_vehicles=fc.reinsert_vehicles
+        )
+
+    return make
