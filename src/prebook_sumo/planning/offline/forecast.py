@@ -16,7 +16,8 @@ served request (the planners' objective has no per-request reward, and the FBO b
 is shared with the online step): the wrapper enforces it instead of the objective.
 
 1. The plain plan (the wrapped planner on the pre-bookings alone) is the reference.
-2. The joint plan (pre-bookings + ghosts) is stripped of its ghosts. Removing stops can, in
+2. The joint plan (pre-bookings + ghosts) is stripped of its ghosts and of the pre-bookings
+   the plain plan refuses (they are tried again last). Removing stops can, in
    rare cases, make a schedule infeasible (a passenger picked up earlier may then wait
    longer on board at a later pick-up); such a vehicle is rebuilt by insertion of its own
    pre-bookings, in order of earliest pick-up.
@@ -105,8 +106,11 @@ class ForecastPlanner:
             )
             return _with_runtime(plain, time.perf_counter() - start)
         joint = self.base([*trips, *ghosts], vehicles, oracle, params)
-        plans, rebuilt, left_out = _strip(joint.schedules, vehicles, by_id, oracle, params)
-        pool = (set(by_id) - {r for r in joint.accepted if r in by_id}) | left_out
+        # pre-bookings the plain plan refuses leave with the ghosts: they go back in only
+        # after every pre-booking the plain plan accepts has its place again
+        extra = {r for r in joint.accepted if r in by_id and r not in plain.accepted}
+        plans, rebuilt, left_out = _strip(joint.schedules, vehicles, by_id, oracle, params, extra)
+        pool = (set(by_id) - {r for r in joint.accepted if r in by_id}) | left_out | extra
         order = sorted(pool, key=lambda r: (r not in plain.accepted, sort_key(by_id[r])))
         reinserted = 0
         for rid in order:
@@ -161,15 +165,19 @@ def _strip(
     trips: Mapping[RequestId, TripSpec],
     oracle: NetworkOracle,
     params: ServiceParams,
+    drop: frozenset[RequestId] | set[RequestId] = frozenset(),
 ) -> tuple[list[VehiclePlan], int, set[RequestId]]:
-    """Each vehicle's joint schedule without its ghosts; an infeasible one is rebuilt by
-    insertion of its pre-bookings (in order of earliest pick-up). Returns the plans, how
-    many were rebuilt, and the pre-bookings a rebuild could not place."""
+    """Each vehicle's joint schedule without its ghosts (and the requests in ``drop``); an
+    infeasible one is rebuilt by insertion of its pre-bookings (in order of earliest
+    pick-up). Returns the plans, how many were rebuilt, and the pre-bookings a rebuild
+    could not place."""
     plans: list[VehiclePlan] = []
     rebuilt = 0
     left_out: set[RequestId] = set()
     for v in vehicles:
-        stops = tuple(s for s in schedules.get(v.id, ()) if not is_ghost(s.request_id))
+        stops = tuple(
+            s for s in schedules.get(v.id, ()) if not is_ghost(s.request_id) and s.request_id not in drop
+        )
         if evaluate(v, stops, trips, oracle, params).feasible:
             plans.append(VehiclePlan.build(v, stops, trips, oracle, params))
             continue
