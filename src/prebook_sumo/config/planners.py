@@ -141,6 +141,11 @@ class ForecastConfig:
         **_range(0, 10),
     )
     seed: int = _f(1, "method=ghosts: seed of the ghost sample", **_range(0, 2**31 - 1))
+    require_plain_answers: bool = _f(
+        True,
+        "method=ghosts: use the shaped plan only if it accepts every pre-booking the plain plan "
+        "accepts (false: if it accepts at least as many, with an offline objective no worse)",
+    )
     reinsert_vehicles: int = _f(
         50,
         "method=ghosts: nearest vehicles (by expected position) tried when a pre-booking the ghosts "

@@ -25,7 +25,8 @@ is shared with the online step): the wrapper enforces it instead of the objectiv
    rebuild) is inserted back at its cheapest feasible place, the plain plan's accepted ones
    first.
 4. The shaped plan is used only if it accepts every pre-booking the plain plan accepts;
-   otherwise the plain plan is returned. Either way the result passes the offline audit
+   otherwise the plain plan is returned (``require_plain_answers=False``: if it accepts at
+   least as many, with an offline objective no worse). Either way the result passes the offline audit
    (:func:`~prebook_sumo.planning.offline.common.audit`): never an infeasible plan, never a
    pre-booking refused that the plain planner accepts.
 """
@@ -64,6 +65,7 @@ class ForecastStats:
     rebuilt_vehicles: int = 0  # stripped schedules that were infeasible and rebuilt
     reinserted: int = 0  # pre-bookings inserted back after the ghosts were removed
     shaped_accepted: int = 0
+    plain_refused: int = 0  # pre-bookings the plain plan accepts that the shaped one refuses
     used: str = "plain"  # "shaped" or "plain"
     plain_objective: float = 0.0
     shaped_objective: float = 0.0
@@ -74,11 +76,21 @@ class ForecastPlanner:
 
     ``ghosts`` gives the ghost requests (ids must not clash with the pre-bookings');
     ``reinsert_vehicles`` nearest vehicles by expected position are tried per pre-booking
-    inserted back. Deterministic when ``base`` and ``ghosts`` are.
+    inserted back. ``require_plain_answers=False`` uses the shaped plan also when it refuses
+    some pre-bookings the plain plan accepts, if it accepts at least as many and its offline
+    objective is no worse. Deterministic when ``base`` and ``ghosts`` are.
     """
 
-    def __init__(self, base: PrebookingPlanner, ghosts: GhostSource, *, reinsert_vehicles: int = 50) -> None:
+    def __init__(
+        self,
+        base: PrebookingPlanner,
+        ghosts: GhostSource,
+        *,
+        reinsert_vehicles: int = 50,
+        require_plain_answers: bool = True,
+    ) -> None:
         self.base = base
+        self.require_plain_answers = require_plain_answers
         self.ghosts = ghosts
         self.reinsert_vehicles = reinsert_vehicles
         self.last_stats = ForecastStats()
@@ -116,7 +128,11 @@ class ForecastPlanner:
         for rid in order:
             reinserted += self._insert(plans, by_id[rid], by_id, oracle, params)
         shaped = audit({p.vehicle.id: p.stops for p in plans}, by_id, vehicles, oracle, params, 0.0)
-        use_shaped = plain.accepted <= shaped.accepted
+        refused = len(plain.accepted - shaped.accepted)
+        if self.require_plain_answers:
+            use_shaped = refused == 0
+        else:
+            use_shaped = len(shaped.accepted) >= len(plain.accepted) and shaped.objective <= plain.objective
         self.last_stats = ForecastStats(
             ghosts=len(ghosts),
             ghosts_planned=sum(is_ghost(r) for r in joint.accepted),
@@ -125,6 +141,7 @@ class ForecastPlanner:
             rebuilt_vehicles=rebuilt,
             reinserted=reinserted,
             shaped_accepted=len(shaped.accepted),
+            plain_refused=refused,
             used="shaped" if use_shaped else "plain",
             plain_objective=plain.objective,
             shaped_objective=shaped.objective,
@@ -210,7 +227,10 @@ def with_forecast(
         if fc.method == "none":
             return base
         return ForecastPlanner(
-            base, lambda oracle: ghost_requests(cfg, oracle), reinsert_vehicles=fc.reinsert_vehicles
+            base,
+            lambda oracle: ghost_requests(cfg, oracle),
+            reinsert_vehicles=fc.reinsert_vehicles,
+            require_plain_answers=fc.require_plain_answers,
         )
 
     return make
