@@ -213,3 +213,18 @@ def test_forecast_plan_holds_in_sumo(tmp_path, method):
     assert len(accepted) > 0 and (accepted["status"] == "served").all()
     assert not req["id"].astype(str).str.startswith(GHOST_PREFIX).any()
     assert result.kpis["promises"]["by_kind"]["prebooked"]["kept_share"] == 1.0
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2, 3])
+def test_count_rule_never_serves_fewer(seed):
+    """require_plain_answers=False: feasible, ghost-free, never fewer pre-bookings accepted
+    and never a worse offline objective than the plain plan."""
+    trips, vehicles = loaded_instance(seed)
+    plain = BASES["insertion"]()(trips, vehicles, ORACLE, PARAMS)
+    planner = ForecastPlanner(BASES["insertion"](), ghosts_on_plane(30, seed), require_plain_answers=False)
+    result = planner(trips, vehicles, ORACLE, PARAMS)
+    check_result(result, trips, vehicles)
+    assert len(result.accepted) >= len(plain.accepted)
+    assert result.objective <= plain.objective + 1e-6
+    st = planner.last_stats
+    assert st.used == "plain" or st.shaped_accepted == len(result.accepted)
