@@ -13,6 +13,19 @@
 #
 # The ride-pooling requests are those of the base case (sumo_net/manhattan/requests_day_20k.csv:
 # the coordinated net has the same edges, both are built from the same MATSim network).
+#
+# Warm start (learned travel times from an earlier run): every run writes the hourly sums of
+# its fleet's edge and turn drives to learned_times.npz in its output folder; a later run on
+# the same net starts from them instead of warming up on the hourly factors, e.g. a day that
+# learns from the previous day's run, or the morning peak from a run of the hour before
+# (paths on the command line are relative to this file's folder):
+#
+#   prebook-sumo run configs/manhattan_traffic.yaml --output output/day1
+#   prebook-sumo run configs/manhattan_traffic.yaml --output output/day2 \
+#       --set network.learned_warm_start=../output/day1/learned_times.npz
+#
+# or set network.learned_warm_start below. Measured on the morning peak: see the README
+# (learned travel times).
 simulation:
   start: 0
   end: 86400
