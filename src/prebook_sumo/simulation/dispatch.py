@@ -108,9 +108,11 @@ class Dispatch:
         self._apply(t, states, decision.plans)
 
     def _answered(self, t: float, accepted: Iterable[RequestId], rejected: Iterable[RequestId]) -> None:
-        for rid in accepted:
+        """Record the answers in id order: the planners hand them over as sets, whose order
+        follows Python's per-process string hashing, and the event log must not."""
+        for rid in sorted(accepted):
             self.ledger.accept(rid, t)
-        for rid in rejected:
+        for rid in sorted(rejected):
             self.ledger.reject(rid, t)
 
     def _apply(self, t: float, states: Sequence[VehicleState], plans: Mapping[VehicleId, Schedule]) -> None:
