@@ -34,6 +34,7 @@ from pathlib import Path
 
 from prebook_sumo.errors import DemandError, PrebookSumoError
 from prebook_sumo.model import Request
+from prebook_sumo.network.factors import read_travel_time_factors
 
 DAMPING = 0.5
 MAX_STEP = 2.0  # a calibration step changes an hour's scale by at most x2 (or /2)
@@ -139,8 +140,6 @@ def propose_scales(
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    from prebook_sumo.network.factors import read_travel_time_factors
-
     ap = argparse.ArgumentParser(prog="python -m prebook_sumo.data.background_scale", description=__doc__)
     ap.add_argument("run_dir", type=Path, help="output folder of a run with background traffic")
     ap.add_argument("--factors", type=Path, help="hourly factor CSV (default: the run's factors_file)")

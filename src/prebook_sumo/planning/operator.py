@@ -56,6 +56,7 @@ from prebook_sumo.planning.interfaces import (
 from prebook_sumo.planning.offline.fbo import FboPlanner
 from prebook_sumo.planning.offline.forecast import with_forecast
 from prebook_sumo.planning.offline.insertion import InsertionPlanner
+from prebook_sumo.planning.offline.lns import LnsPlanner
 from prebook_sumo.planning.online.alonso_mora import AlonsoMoraAssigner
 from prebook_sumo.planning.online.insertion import InsertionAssigner
 from prebook_sumo.planning.online.repositioning import (
@@ -98,8 +99,6 @@ ONLINE: Mapping[str, Callable[[Config], OnlineAssigner]] = {
 
 
 def _lns(cfg: Config) -> PrebookingPlanner:
-    from prebook_sumo.planning.offline.lns import LnsPlanner
-
     start = {"fbo": _fbo, "insertion": _insertion_offline}[cfg.operator.lns.start](cfg)
     return LnsPlanner(cfg.operator.lns, start)
 
