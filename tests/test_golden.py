@@ -13,11 +13,11 @@ streams patched back in, the new code reproduced the old copies byte for byte, s
 are the only change. ``demo`` was regenerated once more for the online ILP's two-part solve
 (issue 13): the same optimal objective in every batch (``tests/test_recorded_batches.py``
 checks it), but in 4 of the demo's 70 batches a different one of several equal-cost optima
-(``demo_pb25`` kept its decisions). ``demo_pb25`` was regenerated when HiGHS's MIP search was
-made deterministic (``planning/highs.py``): with two threads HiGHS 1.16 ran its tree search
-in parallel and returned one of two equal-quality FBO plans depending on the machine's load
-(the old copy was what a quiet machine gave; a loaded one, one thread, and the now-simulated
-concurrency all give the new copy). The two tables must be byte-identical;
+(``demo_pb25`` kept its decisions). ``demo_pb25`` then failed in some processes and not in
+others: bundle growth broke ties between equally good insertions in the order of a set of
+request ids, which follows Python's per-process string hashing; with that tie-break in the
+candidates' order, two processes with different ``PYTHONHASHSEED`` both give this copy
+(unchanged). The two tables must be byte-identical;
 ``kpis.json`` must be identical except for its wall-clock times. Regenerate a golden copy
 only for a change that is meant to change decisions, and say so in the commit.
 """

@@ -264,7 +264,9 @@ def grow_bundles(
                 if not lenient and not all(bundle - {x} in pool for x in sub):
                     continue
                 seen.add(bundle)
-                add_one(bundle, [sub, *(bundle - {x} for x in sub)])
+                # sub-bundles in the candidates' order, not the set's: the first of equally
+                # good insertions wins, and a set of ids iterates in per-process hash order
+                add_one(bundle, [sub, *(bundle - {x} for x in sorted(sub, key=order.__getitem__))])
                 if bundle in pool:
                     nxt.append(bundle)
         if not nxt:

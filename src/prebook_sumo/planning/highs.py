@@ -10,15 +10,15 @@
   different ``num_workers``, or a test suite, silently lost its answers. The reset costs
   about 0.01 s per solve.
 
-  It also makes the MIP search deterministic: with ``threads`` > 1, HiGHS 1.16 searches the
-  branch-and-bound tree with several workers at once, and which of several optimal plans it
-  returns then depends on how the operating system schedules them. Measured on the demo
-  with 25 % pre-booked (FBO and the online ILP on HiGHS, time limits far from binding):
-  on a quiet machine and on one at a load of 10 the same config gave two different plans of
-  the same day, 7 EUR apart in objective. ``mip_search_simulate_concurrency`` runs the
-  same workers one after another on the calling thread, so a config and seed give the same
-  plans on any machine. The tree search loses its parallelism; its LP solves (HiGHS's dual
-  simplex, serial by default) had none to lose.
+  It also keeps the MIP search independent of thread scheduling: with ``threads`` > 1,
+  HiGHS 1.16 can search the branch-and-bound tree with several workers at once, and which of
+  several optimal solutions such a search returns may depend on how the operating system
+  schedules them. ``mip_search_simulate_concurrency`` runs the same workers one after
+  another on the calling thread. (The load-dependent plans seen on the demo at 25 %
+  pre-booked turned out to come from a tie-break in set order, fixed in
+  :mod:`prebook_sumo.planning.bundles`; this setting removes the other possible source. No
+  cost was measurable: 977 s of operator time against 1,038 s with parallel workers,
+  overlapping runs on a loaded machine.)
 """
 
 from __future__ import annotations

@@ -33,6 +33,7 @@ is shared with the online step): the wrapper enforces it instead of the objectiv
 
 from __future__ import annotations
 
+import functools
 import heapq
 import logging
 import time
@@ -220,17 +221,24 @@ def with_forecast(
 ) -> Callable[[Config], PrebookingPlanner]:
     """The operator's factory hook: ``factory``'s planner, wrapped in a
     :class:`ForecastPlanner` when ``operator.forecast.method`` is ``ghosts``."""
+    return ForecastFactory(factory)
 
-    def make(cfg: Config) -> PrebookingPlanner:
-        base = factory(cfg)
+
+@dataclass(frozen=True)
+class ForecastFactory:
+    """:func:`with_forecast`'s factory: an object, not a closure, because the operator that
+    holds it is pickled into a run's checkpoints."""
+
+    factory: Callable[[Config], PrebookingPlanner]
+
+    def __call__(self, cfg: Config) -> PrebookingPlanner:
+        base = self.factory(cfg)
         fc: ForecastConfig = cfg.operator.forecast
         if fc.method == "none":
             return base
         return ForecastPlanner(
             base,
-            lambda oracle: ghost_requests(cfg, oracle),
+            functools.partial(ghost_requests, cfg),
             reinsert_vehicles=fc.reinsert_vehicles,
             require_plain_answers=fc.require_plain_answers,
         )
-
-    return make
