@@ -27,6 +27,7 @@ every batch.
 
 from __future__ import annotations
 
+import functools
 import logging
 import time
 from collections.abc import Callable, Mapping, Sequence
@@ -267,7 +268,7 @@ class Operator:
         self.timings = OperatorTimings()
         self.record: Callable[[OnlineProblem], None] | None = None
         self.dynamic = DynamicPrebooking(
-            lambda: self._prebooking_factory(config),
+            functools.partial(self._prebooking_factory, config),  # not a lambda: checkpoints pickle it
             oracle,
             params,
             n_vehicles=config.operator.insertion.n_insert_max_v,
