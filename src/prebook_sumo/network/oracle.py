@@ -237,6 +237,12 @@ class SumoNetwork:
     def _spread(self) -> bool:
         return self._spread_on and self.z != 0.0 and self._has_var
 
+    @property
+    def plans_on_quantile(self) -> bool:
+        """Whether times now include ``z`` standard deviations of learned spread: sums of
+        square roots, which need not obey the triangle inequality."""
+        return self._spread()
+
     def time_on_edge(self, edge: EdgeId, metres: float, t: float) -> float:
         """Expected time to drive ``metres`` on ``edge`` at time ``t`` (current edge
         time, hourly factor included)."""

@@ -44,12 +44,19 @@ bounds slightly optimistic or pessimistic). Under them:
   future pre-bookings have not met one).
 * Above ``exact_max_stops`` stops a bundle's schedule is the best insertion of the new
   request into the schedules of its sub-bundles (a heuristic; the DFS would be too slow).
+
+**The compiled path** (``legs`` given) decides exactly as the Python one and differs in
+two ways that only save time: a bundle holding a request or a pair that
+:mod:`prebook_sumo.planning.bundle_bounds` proves infeasible for the vehicle is not
+searched (a relaxation that stays valid where downward closure fails), and the
+searches of a grade run in chunks of :data:`SEARCH_CHUNK` per compiled call.
 """
 
 from __future__ import annotations
 
+import itertools
 import math
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Iterator, Mapping, Sequence
 
 from prebook_sumo.model import Position, RequestId, ServiceParams, Stop, StopKind, TripSpec, VehicleState
 from prebook_sumo.network.oracle import NetworkOracle, SumoNetwork
@@ -72,6 +79,9 @@ __all__ = [
 
 EXACT_MAX_STOPS = 12
 """Bundles with more stops than this get the insertion heuristic instead of the exact DFS."""
+
+SEARCH_CHUNK = 2048
+"""Bundles of one grade whose compiled searches run in one call."""
 
 Bundle = frozenset[RequestId]
 BundlePool = dict[Bundle, tuple[Schedule, Evaluation]]
@@ -203,28 +213,40 @@ def grow_bundles(
         base = best_schedule(vehicle, fixed, (), trips, oracle, params, start_time=start_time, legs=legs)
     if base is not None:
         pool[frozenset()] = base
+    # requests provably in no feasible bundle, alone or with another (bundle_bounds):
+    # skipping their searches changes nothing, those searches would find no order
+    bounds = fast.ruled_out() if fast is not None else None
+    alone: frozenset[RequestId] = frozenset() if bounds is None else bounds[0]
+    never: Mapping[RequestId, frozenset[RequestId]] = {} if bounds is None else bounds[1]
     order = {rid: k for k, rid in enumerate(by_id)}
     fixed_waits = _can_wait(vehicle, fixed, trips)  # then every bundle of this vehicle is lenient
 
+    def dfs_sized(bundle: Bundle) -> bool:
+        return len(fixed) + 2 * len(bundle) <= exact_max_stops
+
+    def exact(bundle: Bundle) -> tuple[Schedule, Evaluation] | None:
+        """The exact DFS (measured: seeding it with an insertion incumbent costs more
+        than it saves)."""
+        add = [by_id[r] for r in sorted(bundle, key=order.__getitem__)]
+        if fast is not None:
+            return fast.best(add)
+        return best_schedule(vehicle, fixed, add, trips, oracle, params, start_time=start_time)
+
+    def inserted(bundle: Bundle, subs: list[Bundle]) -> tuple[Schedule, Evaluation] | None:
+        """Above ``exact_max_stops``: the best insertion of the missing request into any
+        feasible sub-bundle's schedule."""
+        result = None
+        for sub in subs:
+            if sub not in pool:
+                continue
+            (new_id,) = bundle - sub
+            ins = _insert_best(vehicle, pool[sub][0], by_id[new_id], trips, oracle, params, start_time)
+            if ins is not None and (result is None or ins[1].objective < result[1].objective):
+                result = ins
+        return result
+
     def add_one(bundle: Bundle, subs: list[Bundle]) -> None:
-        """Find the bundle's schedule: exact DFS if small (measured: seeding the DFS with an
-        insertion incumbent costs more than it saves), else the best insertion of the
-        missing request into any feasible sub-bundle's schedule."""
-        if len(fixed) + 2 * len(bundle) <= exact_max_stops:
-            add = [by_id[r] for r in sorted(bundle, key=order.__getitem__)]
-            if fast is not None:
-                result = fast.best(add)
-            else:
-                result = best_schedule(vehicle, fixed, add, trips, oracle, params, start_time=start_time)
-        else:
-            result = None
-            for sub in subs:
-                if sub not in pool:
-                    continue
-                (new_id,) = bundle - sub
-                ins = _insert_best(vehicle, pool[sub][0], by_id[new_id], trips, oracle, params, start_time)
-                if ins is not None and (result is None or ins[1].objective < result[1].objective):
-                    result = ins
+        result = exact(bundle) if dfs_sized(bundle) else inserted(bundle, subs)
         if result is not None:
             pool[bundle] = result
 
@@ -236,6 +258,8 @@ def grow_bundles(
             reach = vehicle.time + oracle.travel_time(vehicle.position, trip.request.origin, vehicle.time)
             if max(reach, trip.earliest_pickup) > trip.latest_pickup + TIME_EPS:
                 continue
+        if trip.id in alone:
+            continue
         single = frozenset((trip.id,))
         add_one(single, [frozenset()])
         if single in pool:
@@ -243,21 +267,23 @@ def grow_bundles(
     ids = list(by_id)
     t0 = -math.inf if vehicle is None else vehicle.time
     waiting = {r for r, t in by_id.items() if t.earliest_pickup > t0}
-    for _grade in range(2, max_grade + 1):
-        nxt: list[Bundle] = []
+
+    def tries(level: list[Bundle]) -> Iterator[tuple[Bundle, list[Bundle]]]:
+        """The next grade's bundles to search, in order, each with the sub-bundles it
+        may be grown from. Depends only on the previous grade's pool, not on this one's."""
         seen: set[Bundle] = set()
         for sub in level:
             sub_waits = fixed_waits or not waiting.isdisjoint(sub)
             top = max(order[r] for r in sub)
             for k, c in enumerate(ids):
-                if len(pool) >= cap:
-                    break
                 lenient = (sub_waits or c in waiting) if strict_closure is None else not strict_closure
                 # strict closure grows each bundle once, from the sub-bundle without its last element
                 if c in sub or (k < top and not lenient):
                     continue
                 bundle = sub | {c}
                 if lenient and bundle in seen:
+                    continue
+                if c in never and not never[c].isdisjoint(sub):
                     continue
                 if pair_ok is not None and not all(pair_ok(c, x) for x in sub):
                     continue
@@ -266,8 +292,31 @@ def grow_bundles(
                 seen.add(bundle)
                 # sub-bundles in the candidates' order, not the set's: the first of equally
                 # good insertions wins, and a set of ids iterates in per-process hash order
-                add_one(bundle, [sub, *(bundle - {x} for x in sorted(sub, key=order.__getitem__))])
-                if bundle in pool:
+                yield bundle, [sub, *(bundle - {x} for x in sorted(sub, key=order.__getitem__))]
+
+    for _grade in range(2, max_grade + 1):
+        nxt: list[Bundle] = []
+        todo = tries(level)
+        while len(pool) < cap:
+            # the compiled searches of a chunk in one call, results taken in order (the
+            # cap may stop the chunk early: the searches beyond it are wasted, not used)
+            chunk = list(itertools.islice(todo, 1 if fast is None else SEARCH_CHUNK))
+            if not chunk:
+                break
+            found = {}
+            if fast is not None:
+                exact_ones = [b for b, _ in chunk if dfs_sized(b)]
+                adds = [[by_id[r] for r in sorted(b, key=order.__getitem__)] for b in exact_ones]
+                found = dict(zip(exact_ones, fast.best_many(adds), strict=True))
+            for bundle, subs in chunk:
+                if len(pool) >= cap:
+                    break
+                if bundle in found:
+                    result = found[bundle]
+                else:
+                    result = exact(bundle) if dfs_sized(bundle) else inserted(bundle, subs)
+                if result is not None:
+                    pool[bundle] = result
                     nxt.append(bundle)
         if not nxt:
             break

@@ -18,7 +18,14 @@ import numpy as np
 
 from prebook_sumo.model import RequestId, ServiceParams, Stop, StopKind, TripSpec, VehicleState
 from prebook_sumo.network.oracle import NetworkOracle
-from prebook_sumo.planning.kernel import MAX_STOPS, BatchLegs, order_search, order_search_sel
+from prebook_sumo.planning.bundle_bounds import pair_table
+from prebook_sumo.planning.kernel import (
+    MAX_STOPS,
+    BatchLegs,
+    order_search,
+    order_search_many,
+    order_search_sel,
+)
 from prebook_sumo.planning.schedule import TIME_EPS, Evaluation, Schedule, evaluate, stops_for
 
 Reference = Callable[
@@ -68,6 +75,23 @@ def _stop_table(
     )  # fmt: skip
 
 
+def _smallest_factor(factors: np.ndarray, args: tuple[Any, ...]) -> float:
+    """The smallest hourly factor a feasible schedule of this stop table can drive in:
+    every leg departs between the vehicle's time and the last drop-off deadline (latest
+    pick-up + max ride, or the ride start + max ride on board) plus a boarding, or the
+    end constraint's latest arrival. Over a day or more: the smallest of all."""
+    latest, max_ride, ride, srid, is_pick = args[8], args[9], args[10], args[6], args[5]
+    boarding, vtime = args[15], args[20]
+    deadline = np.where(np.isnan(ride[srid]), latest + max_ride, ride[srid] + max_ride)
+    t_max = float(np.max(deadline[~is_pick], initial=vtime)) + boarding
+    if args[11]:
+        t_max = max(t_max, float(args[13]))
+    first, last = int(vtime // 3600), int(t_max // 3600)
+    if last - first >= 23 or not math.isfinite(t_max):
+        return float(factors.min())
+    return float(min(factors[h % 24] for h in range(first, last + 1)))
+
+
 def _order_of(out: np.ndarray) -> list[int] | None:
     if out[0] < 0:
         return None
@@ -113,6 +137,56 @@ class VehicleSearch:
         self.slot = {t.id: len(fixed) + 2 * k for k, t in enumerate(candidates)}
         self.args = _stop_table(vehicle, self.stops, trips, params, legs)
         self.fixed_sel = list(range(len(fixed)))
+        self.candidates = tuple(t.id for t in candidates)
+        self.metric = legs.metric
+        self.fmin = _smallest_factor(legs.factors, self.args)
+
+    def ruled_out(self) -> tuple[frozenset[RequestId], dict[RequestId, frozenset[RequestId]]] | None:
+        """Candidates that are in no feasible bundle of this vehicle, and per candidate
+        the others it can never share a feasible bundle with (the relaxed tests of
+        :mod:`prebook_sumo.planning.bundle_bounds`); ``None`` if the legs do not allow
+        the tests (times on a quantile)."""
+        if not self.metric:
+            return None
+        a = self.args
+        single, pair = pair_table(
+            len(self.fixed), len(self.candidates), a[0], self.fmin, a[3], a[4], a[5], a[6], a[7], a[8],
+            a[9], a[10], a[11], a[12], a[13], a[15], a[19], a[20],
+        )  # fmt: skip
+        ids = self.candidates
+        alone = frozenset(ids[k] for k in np.flatnonzero(~single).tolist())
+        never = {r: frozenset(ids[k] for k in np.flatnonzero(~pair[i]).tolist()) for i, r in enumerate(ids)}
+        return alone, never
+
+    def best_many(self, adds: Sequence[Sequence[TripSpec]]) -> list[tuple[Schedule, Evaluation] | None]:
+        """:meth:`best` of each of ``adds``, the searches in one compiled call."""
+        fixed = self.fixed_sel
+        sels = [fixed + [k for t in add for k in (self.slot[t.id], self.slot[t.id] + 1)] for add in adds]
+        small = [k for k, sel in enumerate(sels) if len(sel) <= MAX_STOPS]
+        results: list[tuple[Schedule, Evaluation] | None] = [None] * len(adds)
+        if small:
+            width = max(len(sels[k]) for k in small)
+            table = np.zeros((len(small), width), dtype=np.int64)
+            lens = np.empty(len(small), dtype=np.int64)
+            for row, k in enumerate(small):
+                table[row, : len(sels[k])] = sels[k]
+                lens[row] = len(sels[k])
+            outs = order_search_many(table, lens, *self.args).tolist()
+            for row, k in enumerate(small):
+                out = outs[row]
+                if out[0] >= 0:
+                    results[k] = self._checked([sels[k][j] for j in out[1 : 1 + out[0]]])
+        for k, sel in enumerate(sels):
+            if len(sel) > MAX_STOPS:
+                results[k] = self.best(adds[k])
+        return results
+
+    def _checked(self, rows: Sequence[int]) -> tuple[Schedule, Evaluation]:
+        schedule = tuple(self.stops[j] for j in rows)
+        ev = evaluate(self.vehicle, schedule, self.trips, self.oracle, self.params)
+        if not ev.feasible:  # the search mirrors evaluate; a mismatch is a bug
+            raise AssertionError(f"best_schedule found an order evaluate rejects: {ev.reason}")
+        return schedule, ev
 
     def best(self, add: Sequence[TripSpec]) -> tuple[Schedule, Evaluation] | None:
         sel = self.fixed_sel + [k for t in add for k in (self.slot[t.id], self.slot[t.id] + 1)]
@@ -123,8 +197,4 @@ class VehicleSearch:
         found = _order_of(out)
         if found is None:
             return None
-        schedule = tuple(self.stops[sel[k]] for k in found)
-        ev = evaluate(self.vehicle, schedule, self.trips, self.oracle, self.params)
-        if not ev.feasible:  # the search mirrors evaluate; a mismatch is a bug
-            raise AssertionError(f"best_schedule found an order evaluate rejects: {ev.reason}")
-        return schedule, ev
+        return self._checked([sel[k] for k in found])

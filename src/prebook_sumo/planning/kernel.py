@@ -33,7 +33,7 @@ from numba import njit
 from prebook_sumo.model import Position, Stop, TripSpec, VehicleState
 from prebook_sumo.planning.set_layout import TABLE, set_difference, set_layout, set_range
 
-__all__ = ["MAX_STOPS", "BatchLegs", "order_search", "order_search_sel", "set_layout"]
+__all__ = ["MAX_STOPS", "BatchLegs", "order_search", "order_search_many", "order_search_sel", "set_layout"]
 
 MAX_STOPS = 62
 """Stop sets larger than this (a bit mask of int64) use the Python search."""
@@ -48,6 +48,9 @@ class BatchLegs:
     dist: np.ndarray  # [m], (P, P) float64
     factors: np.ndarray  # (24,) float64, hour of day -> travel-time factor
     overhead: float
+    metric: bool = True
+    """Whether ``free_time`` obeys the triangle inequality (fastest paths do; a quantile
+    of learned times need not), which the bundle bounds rely on."""
 
     @classmethod
     def build(cls, oracle: object, positions: Iterable[Position]) -> BatchLegs | None:
@@ -62,7 +65,8 @@ class BatchLegs:
                 index[p] = len(index)
         free, dist = matrices(list(index))
         factors = np.asarray(oracle.factors.hourly, dtype=np.float64)  # type: ignore[attr-defined]
-        return cls(index, free, dist, factors, float(oracle.leg_overhead))  # type: ignore[attr-defined]
+        metric = not getattr(oracle, "plans_on_quantile", False)
+        return cls(index, free, dist, factors, float(oracle.leg_overhead), metric)  # type: ignore[attr-defined]
 
     def covers_vehicle(
         self, vehicle: VehicleState, stops: Sequence[Stop], trips: Sequence[TripSpec] = ()
@@ -301,3 +305,46 @@ def order_search_sel(
         max_ride[sel], ride.copy(), has_end, end_pos, end_latest, capacity, boarding, c_dis, c_vot,
         eps, vpos, vtime, bound,
     )  # fmt: skip
+
+
+@njit(cache=True)
+def order_search_many(
+    sels: np.ndarray,
+    lens: np.ndarray,
+    free: np.ndarray,
+    dist_m: np.ndarray,
+    fac: np.ndarray,
+    overhead: float,
+    spos: np.ndarray,
+    is_pick: np.ndarray,
+    srid: np.ndarray,
+    t_e: np.ndarray,
+    latest: np.ndarray,
+    max_ride: np.ndarray,
+    ride: np.ndarray,
+    has_end: bool,
+    end_pos: int,
+    end_latest: float,
+    capacity: int,
+    boarding: float,
+    c_dis: float,
+    c_vot: float,
+    eps: float,
+    vpos: int,
+    vtime: float,
+) -> np.ndarray:
+    """:func:`order_search_sel` (bound: none) for many selections at once, row ``k`` of
+    ``sels`` holding ``lens[k]`` stop indices: one call per grade of a vehicle's bundles
+    instead of one per bundle (the call itself cost more than most searches). Row ``k``
+    of the result is ``[length, order...]`` as :func:`order_search` returns it."""
+    m = sels.shape[0]
+    out = np.full((m, sels.shape[1] + 1), -1, dtype=np.int64)
+    for k in range(m):
+        sel = sels[k, : lens[k]]
+        _, best = order_search(
+            free, dist_m, fac, overhead, spos[sel], is_pick[sel], srid[sel], t_e[sel], latest[sel],
+            max_ride[sel], ride.copy(), has_end, end_pos, end_latest, capacity, boarding, c_dis, c_vot,
+            eps, vpos, vtime, np.inf,
+        )  # fmt: skip
+        out[k, : best.shape[0]] = best
+    return out
