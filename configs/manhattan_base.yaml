@@ -33,6 +33,8 @@ simulation:
   seed: 42
 network:
   net_file: ../sumo_net/manhattan/manhattan.net.xml
+  # the net's shortest-time rows, built on disk by the first run (1.7 GB), read by every later one
+  row_cache: ../sumo_net/manhattan/rows
   # hourly factors of real taxi travel times over free flow on 2018-11-12 (daily mean 2.53);
   # without the shared data use `travel_time_factor: 2.53` (the seed study's daily mean)
   factors_file: ../../shared/data/nyc_tlc/travel_time_factors_2018-11-12_hourly.csv

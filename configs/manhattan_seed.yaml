@@ -38,6 +38,8 @@ simulation:
   seed: 42
 network:
   net_file: ../sumo_net/manhattan/manhattan.net.xml
+  # the net's shortest-time rows, built on disk by the first run (1.7 GB), read by every later one
+  row_cache: ../sumo_net/manhattan/rows
   travel_time_factor: 2.53  # the seed's daily mean of 2018-11-12 (no factors_file: constant)
 fleet:
   size: 200

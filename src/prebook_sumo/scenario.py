@@ -171,12 +171,16 @@ def build_network(cfg: Config) -> SumoNetwork:
         if cfg.network.factors_file is not None
         else TravelTimeFactors.constant(cfg.network.travel_time_factor)
     )
-    return SumoNetwork(
+    network = SumoNetwork(
         cfg.network.net_file,
         factors,
         minor_link_penalty=cfg.network.minor_link_penalty,
         leg_overhead=cfg.network.leg_overhead,
+        precompute=False if cfg.network.row_cache is not None else None,
     )
+    if cfg.network.row_cache is not None:
+        network.use_row_cache(cfg.network.row_cache)
+    return network
 
 
 def load_requests(cfg: Config, network: SumoNetwork) -> list[Request]:

@@ -93,6 +93,12 @@ class NetworkConfig:
         "are still running",
         **_range(1, 10_000_000),
     )
+    row_cache: Path | None = _f(
+        None,
+        "folder for the net's shortest-time rows on disk (built by the first run, ~12 bytes per "
+        "pair of edges: 1.7 GB for Manhattan), read by every later run on the same net; none: "
+        "each run computes the rows it needs",
+    )
     learned_warm_start: Path | None = _f(
         None,
         "travel_times=learned: the learned_times.npz an earlier run on the same net wrote into its "

@@ -47,6 +47,7 @@ from prebook_sumo.network.edge_graph import (
 )
 from prebook_sumo.network.factors import TravelTimeFactors, read_travel_time_factors
 from prebook_sumo.network.leg_matrices import leg_matrices
+from prebook_sumo.network.row_cache import RowStore
 
 __all__ = [
     "FULL_MATRIX_MAX_EDGES",
@@ -140,6 +141,7 @@ class SumoNetwork:
             )
         self._rows: dict[int, Row] = {}
         self._loop: dict[int, tuple[float, float, int]] = {}
+        self._store: RowStore | None = None
         if precompute is None:
             precompute = n <= FULL_MATRIX_MAX_EDGES
         if precompute:
@@ -185,6 +187,7 @@ class SumoNetwork:
         self._has_var = False
         self._rows.clear()
         self._loop.clear()
+        self.detach_row_cache()  # it holds free-flow rows only
 
     def set_learned_edge_times(
         self,
@@ -287,6 +290,22 @@ class SumoNetwork:
     def has_edge(self, edge: EdgeId) -> bool:
         return edge in self.index
 
+    def use_row_cache(self, cache_dir: Path) -> None:
+        """Read free-flow rows from the store of this net under ``cache_dir`` (built
+        there first if missing; see :mod:`prebook_sumo.network.row_cache`)."""
+        if self._has_var or not np.array_equal(self.edge_time, self.free_time):
+            raise NetworkError(
+                "network.row_cache holds free-flow rows; attach it before live or learned times"
+            )
+        label = self.net_file.name
+        self._store = RowStore.open_or_build(cache_dir, self._g_time, self._g_dist, label=label)
+        self._rows.clear()
+        self._loop.clear()
+
+    def detach_row_cache(self) -> None:
+        """Compute rows in memory from now on (the edge times are no longer free flow)."""
+        self._store = None
+
     def warm(self, sources: Iterable[int]) -> None:
         """Compute (and cache) the rows of the given source edge indices in one go."""
         todo = np.array(sorted(set(sources) - self._rows.keys()), dtype=np.int64)
@@ -375,10 +394,16 @@ class SumoNetwork:
     def _row(self, i: int) -> Row:
         row = self._rows.get(i)
         if row is None:
+            if self._store is not None:
+                row = self._rows[i] = self._store.row(i)
+                return row
             self._compute_rows(np.array([i]))
             row = self._rows[i]
         return row
 
     def _compute_rows(self, sources: np.ndarray) -> None:
+        if self._store is not None:
+            self._rows.update((int(i), self._store.row(int(i))) for i in sources)
+            return
         var = self.edge_var if self._has_var else None
         self._rows.update(shortest_rows(self._g_time, self._g_dist, sources, var))

@@ -196,6 +196,7 @@ def restore_network(sim: CoSimulation, saved: dict[str, Any] | None) -> None:
         setattr(sim.network, name, value)
     for name in NETWORK_CACHES:
         getattr(sim.network, name).clear()
+    sim.network.detach_row_cache()  # its rows are free-flow ones, not these times'
 
 
 # -- pickling ------------------------------------------------------------------------

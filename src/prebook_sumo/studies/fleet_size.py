@@ -90,11 +90,16 @@ def _same_config(recorded: Any, current: Any) -> bool:
 
 
 def _without_output_place(resolved: Any) -> Any:
-    """Where a run wrote and whether it drew a progress bar do not change what it did."""
-    if isinstance(resolved, dict) and isinstance(resolved.get("output"), dict):
-        out = {k: v for k, v in resolved["output"].items() if k not in ("dir", "progress")}
-        return {**resolved, "output": out}
-    return resolved
+    """Where a run wrote, whether it drew a progress bar and where it kept the net's rows
+    do not change what it did."""
+    if not isinstance(resolved, dict):
+        return resolved
+    out = dict(resolved)
+    if isinstance(out.get("output"), dict):
+        out["output"] = {k: v for k, v in out["output"].items() if k not in ("dir", "progress")}
+    if isinstance(out.get("network"), dict):
+        out["network"] = {k: v for k, v in out["network"].items() if k != "row_cache"}
+    return out
 
 
 def calibrate_fleet(
