@@ -255,6 +255,23 @@ CASES: list[Case] = [
     override("set_unknown_key", r"--set fleet\.wheels: unknown key", "fleet.wheels=3"),
     override("set_bad_choice", r"--set operator\.online = 'bogus' is not allowed", "operator.online=bogus"),
     override(
+        "set_bad_offline_times",
+        r"--set operator\.offline_travel_times = 'weekly' is not allowed; choose one of hourly, constant",
+        "operator.offline_travel_times=weekly",
+    ),
+    override(
+        "set_offline_factor_without_constant",
+        r"--set operator\.offline_travel_time_factor: .* is used only with operator\.offline_travel_times: "
+        r"constant",
+        "operator.offline_travel_time_factor=2.5",
+    ),
+    override(
+        "set_offline_factor_out_of_range",
+        r"--set operator\.offline_travel_time_factor = 0 is out of range",
+        "operator.offline_travel_times=constant",
+        "operator.offline_travel_time_factor=0",
+    ),
+    override(
         "set_bad_bool",
         r"--set operator\.repositioning = 'maybe' must be true",
         "operator.repositioning=maybe",

@@ -237,6 +237,12 @@ def _check_cross_fields(cfg: Config, ctx: _Ctx) -> None:
             f"simulation.step_length = {sim.step_length:g} s is longer than the simulated window "
             f"({window:g} s)"
         )
+    if op.offline_travel_time_factor is not None and op.offline_travel_times != "constant":
+        raise ConfigError(
+            f"{blame('operator.offline_travel_time_factor', 'operator.offline_travel_times')}"
+            f"operator.offline_travel_time_factor = {op.offline_travel_time_factor:g} is used only with "
+            f"operator.offline_travel_times: constant (it is {op.offline_travel_times}); set both or neither"
+        )
     _check_prebooking_lead(dem, blame)
     _check_input_file(net.net_file, "network.net_file", at)
     if net.factors_file is not None:

@@ -241,6 +241,20 @@ class OperatorConfig:
         "at a lower objective); 0 = never",
         **_range(0, WEEK),
     )
+    offline_travel_times: Literal["hourly", "constant"] = _f(
+        "hourly",
+        "travel times the day-before pre-booking plan is made on: hourly = the run's time-of-day "
+        "factors (network.factors_file), as SUMO and the online operator see them; constant = one "
+        "factor all day (offline_travel_time_factor, default the day's mean of the hourly factors). "
+        "SUMO's speeds, the online operator and pre-bookings made during the day keep the hourly "
+        "times either way, so constant measures what time-of-day offline planning buys",
+    )
+    offline_travel_time_factor: float | None = _f(
+        None,
+        "offline_travel_times=constant: the factor on free-flow times the pre-booking plan uses all "
+        "day; none = the day's mean of the hourly factors",
+        **_range(0.1, 10),
+    )
     alonso_mora: AlonsoMoraConfig = field(default_factory=AlonsoMoraConfig)
     fbo: FboConfig = field(default_factory=FboConfig)
     insertion: InsertionConfig = field(default_factory=InsertionConfig)

@@ -24,6 +24,7 @@ use it without a running simulation. The hourly factors live in
 from __future__ import annotations
 
 import contextlib
+import copy
 import math
 from collections.abc import Iterable, Iterator, Sequence
 from pathlib import Path
@@ -153,6 +154,21 @@ class SumoNetwork:
         if a == b:
             return 0.0
         return self.free_flow_time(a, b) * self.factors.at(t) + self.leg_overhead
+
+    def with_factors(self, factors: TravelTimeFactors) -> SumoNetwork:
+        """This network with other travel-time factors (e.g. one constant factor for an
+        offline plan made without time-of-day times, ``operator.offline_travel_times``).
+
+        A shallow copy: it shares the graph, edge times and the shortest-path rows computed
+        so far (no recomputation), but holds its own row caches, so a later
+        :meth:`set_live_edge_times` on either copy cannot leave the other with rows of edge
+        times it does not have.
+        """
+        view = copy.copy(self)
+        view.factors = factors
+        view._rows = dict(self._rows)
+        view._loop = dict(self._loop)
+        return view
 
     def free_flow_time(self, a: Position, b: Position) -> float:
         """Driving time on the current edge times, without the hourly factor (free flow

@@ -58,6 +58,7 @@ from prebook_sumo.planning.offline.fbo import FboPlanner
 from prebook_sumo.planning.offline.forecast import with_forecast
 from prebook_sumo.planning.offline.insertion import InsertionPlanner
 from prebook_sumo.planning.offline.lns import LnsPlanner
+from prebook_sumo.planning.offline.travel_times import offline_oracle
 from prebook_sumo.planning.online.alonso_mora import AlonsoMoraAssigner
 from prebook_sumo.planning.online.insertion import InsertionAssigner
 from prebook_sumo.planning.online.repositioning import (
@@ -283,7 +284,7 @@ class Operator:
         self.add_trips(trips)
         t0 = time.perf_counter()
         planner = self._prebooking_factory(self.config)
-        result = planner(trips, vehicles, self.oracle, self.params)
+        result = planner(trips, vehicles, offline_oracle(self.config.operator, self.oracle), self.params)
         self.timings.offline_seconds += time.perf_counter() - t0
         log.info(
             "pre-booking: %d accepted, %d rejected in %.1f s",
