@@ -2,11 +2,15 @@
 
 On the demo net (the real oracle, no SUMO needed): the constant view answers with the
 daily mean (or the given factor), the run's oracle keeps its hourly factors, and the
-operator's pre-booking plan, by either offline planner, is made on the view.
+operator's pre-booking plan, by either offline planner, is made on the view. Through real
+SUMO: an optimistic constant plan breaks pre-booked promises that the run's times keep.
 """
 
 from __future__ import annotations
 
+from pathlib import Path
+
+import pandas as pd
 import pytest
 
 from prebook_sumo.config import load_config
@@ -15,6 +19,9 @@ from prebook_sumo.network.oracle import SumoNetwork, TravelTimeFactors
 from prebook_sumo.planning.offline.travel_times import offline_oracle
 from prebook_sumo.planning.operator import Operator
 from prebook_sumo.planning.schedule import make_trip
+from prebook_sumo.results.audit import audit_run
+from prebook_sumo.results.promises import PromiseRules, judge
+from prebook_sumo.simulation.loop import run
 
 from conftest import DEMO_CONFIG, DEMO_NET
 from fakes import PlaneOracle
@@ -119,3 +126,36 @@ def test_prebooking_plan_is_made_on_the_constant_view(net: SumoNetwork, planner:
         result = operator.prebook([make_trip(request, net, params)], [vehicle])
         accepted[mode] = set(result.accepted)
     assert accepted == {"hourly": set(), "constant": {"p"}}
+
+
+@pytest.mark.sumo
+def test_optimistic_constant_offline_plan_breaks_prebooked_promises_in_sumo(tmp_path: Path):
+    """Through real SUMO (speeds calibrated to factor 2.5): an offline plan made on free-flow
+    times (factor 1) is late for more pre-booked customers than the plan made on the run's
+    times, and still loses nobody (the audit's integrity holds)."""
+    late, accepted = {}, {}
+    for mode, extra in (("hourly", []), ("constant", ["operator.offline_travel_time_factor=1.0"])):
+        cfg = load_config(
+            DEMO_CONFIG,
+            [
+                "output.progress=false",
+                "simulation.end=1200",
+                "network.travel_time_factor=2.5",
+                "demand.prebooking_share=0.5",
+                "operator.online=insertion",
+                "operator.prebooking=insertion",
+                f"operator.offline_travel_times={mode}",
+                *extra,
+            ],
+        )
+        out = tmp_path / mode
+        run(cfg, out, progress=False)
+        report = audit_run(out)
+        assert report.ok, report.summary()
+        req = pd.read_csv(out / "requests.csv")
+        pb = req[req.kind == "prebooked"]
+        accepted[mode] = int((pb.status != "rejected").sum())
+        j = judge(req, PromiseRules.of(cfg.service_params, cfg.simulation.step_length))
+        late[mode] = int(j.late[j.picked["kind"] == "prebooked"].sum())
+    assert accepted["constant"] >= accepted["hourly"]
+    assert late["constant"] > late["hourly"]
