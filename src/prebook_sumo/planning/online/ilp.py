@@ -36,6 +36,7 @@ in :mod:`~prebook_sumo.planning.online.ilp_backends`; both are re-exported here.
 from __future__ import annotations
 
 import logging
+import math
 import time
 from dataclasses import replace
 
@@ -125,6 +126,14 @@ def solve(model: AssignmentModel, backend: Backend, options: SolverOptions) -> A
     return sol
 
 
+def _left(options: SolverOptions, t0: float) -> SolverOptions:
+    """The time left of ``options.time_limit`` since ``t0``, in whole seconds while more than
+    one is left: the solver's options then do not carry the machine's speed (a run's
+    decisions must not depend on it while the limit does not bind)."""
+    left = options.time_limit - (time.perf_counter() - t0)
+    return SolverOptions(max(math.floor(left) if left > 1.0 else left, 0.1), options.num_workers)
+
+
 def _solve_split(
     model: AssignmentModel,
     most: AssignmentModel,
@@ -137,13 +146,11 @@ def _solve_split(
     t0 = time.perf_counter()
     first = backend(most, options) if model.may else None
     if model.may and first is None:  # nothing in time: the one-shot model gets what is left
-        rest = SolverOptions(max(options.time_limit - (time.perf_counter() - t0), 0.1), options.num_workers)
-        return backend(model, rest)
+        return backend(model, _left(options, t0))
     k_most = -first.objective if first is not None else 0
     hint = first.chosen if first is not None else model.hint
-    rest = SolverOptions(max(options.time_limit - (time.perf_counter() - t0), 0.1), options.num_workers)
     second_model = replace(cheapest, hint=hint, min_may=k_most)
-    second = backend(second_model, rest)
+    second = backend(second_model, _left(options, t0))
     if second is None:
         return None
     optimal = second.optimal and (first is None or first.optimal)
