@@ -249,3 +249,53 @@ def test_quantile_width_is_calibrated_on_the_fleets_drives(demo_network) -> None
     upd.batch(400.0, None)  # type: ignore[arg-type]
     assert net.z == pytest.approx(2 * 1.2816, rel=0.1)
     assert upd.kpis()["learned_travel_times"]["quantile_legs"] == 500
+
+
+def test_a_warm_start_sets_z_from_its_own_drives_if_asked(tmp_path: Path, demo_network) -> None:
+    """Saved errors twice as wide as this run's: with learned_warm_start_z saved they widen
+    this run's z; with own they only give the starting z, and 2,000 of this run's own drives
+    bring z back to the normal 1.28, while the saved sums still warm the edge times."""
+    net = demo_network
+    fp = net_fingerprint(net.edge_ids, net.arc_src)
+    path = tmp_path / LEARNED_FILE
+    rng = np.random.default_rng(11)
+    saved = [float(e) for e in rng.normal(0.0, 2.0, 200)]
+    src = _model(net)
+    k = 0
+    i, j = int(net.arc_src[k]), next(b for (_, b), kk in net.arc_of.items() if kk == k)
+    for _ in range(20):
+        src.add(Traversal(i, j, 0.0, 3 * net.free_time[i] + float(net.arc_fixed[k])))
+    save_learned(path, src, fp, saved)
+    z_saved = float(np.quantile(saved, 0.9))
+    mode = [
+        "network.travel_times=learned",
+        "network.learned_min_drives=10",
+        f"network.learned_warm_start={path}",
+    ]
+    own_errors = rng.normal(0.0, 1.0, 2000)
+    z = {}
+    for choice in ("saved", "own"):
+        upd = LearnedTimesUpdater(
+            load_config(DEMO_CONFIG, [*mode, f"network.learned_warm_start_z={choice}"]), net
+        )
+        assert upd.warm_drives == 20
+        upd.batch(60.0, None)  # type: ignore[arg-type]  # the learned updater reads no SUMO here
+        assert net.z == pytest.approx(z_saved)  # both start from the saved errors' z
+        for e in own_errors[:30]:
+            upd.leg(100.0, 400.0, 400.0 + 10.0 * e, 10.0)
+        upd.batch(400.0, None)  # type: ignore[arg-type]
+        z[choice, "30 own"] = net.z
+        for e in own_errors[30:]:
+            upd.leg(500.0, 800.0, 800.0 + 10.0 * e, 10.0)
+        upd.batch(800.0, None)  # type: ignore[arg-type]
+        z[choice, "2000 own"] = net.z
+        info = upd.kpis()["learned_travel_times"]
+        assert [t for t, _ in info["z_at_updates"]] == [60.0, 400.0, 800.0]
+    # saved: 200 wide + 30 own errors set z; own: fewer than 50 own drives keep the saved z
+    assert z["saved", "30 own"] == pytest.approx(float(np.quantile([*saved, *(own_errors[:30])], 0.9)))
+    assert z["own", "30 own"] == pytest.approx(z_saved)
+    assert z["own", "2000 own"] == pytest.approx(1.2816, abs=0.1)
+    # the saved window is full of this run's errors by then either way (500 newest)
+    assert z["saved", "2000 own"] == pytest.approx(z["own", "2000 own"])
+    with pytest.raises(ConfigError, match="learned_warm_start_z"):
+        load_config(DEMO_CONFIG, [*mode, "network.learned_warm_start_z=both"])

@@ -99,6 +99,14 @@ class NetworkConfig:
         "output folder; its drives (per hour, per edge and turn) and its calibrated z are known from "
         "the start, so no warm-up on the hourly factors (learned_min_drives counts them)",
     )
+    learned_warm_start_z: Literal["saved", "own"] = _f(
+        "saved",
+        "travel_times=learned with learned_warm_start: saved = the earlier run's standardized "
+        "errors stay in the window that sets z (its z carries on); own = z from this run's own "
+        "drives only, once 50 of them are done (until then the learned_quantile of the saved errors), "
+        "while the saved sums still warm the edge means and variances: for an earlier run under "
+        "other traffic (another hour, a lighter background)",
+    )
     live_interval: float = _f(
         300.0,
         "travel_times=live or learned: seconds between updates of the operator's edge times",

@@ -176,6 +176,9 @@ class LearnedTimesUpdater:
     their standardized errors
     ((realized - planned) / sd): the quantile then holds for the fleet's real drives even
     where edge times are not independent or not normal (signals in a green wave).
+    A warm start's saved errors join that window (``learned_warm_start_z: saved``) or only
+    give the starting z until the run has its own (``own``: z then follows this run's
+    traffic, not the earlier run's).
     """
 
     def __init__(self, cfg: Config, network: SumoNetwork) -> None:
@@ -198,11 +201,20 @@ class LearnedTimesUpdater:
         # realized minus planned time of the fleet's drives to their next stop, in units of
         # the sd the oracle gave them: their q-quantile is the z that makes a quantile hold
         self.residuals: deque[float] = deque(maxlen=QUANTILE_WINDOW)
+        # learned_warm_start_z own: the saved errors, kept out of the window (and saved again)
+        self.carried: list[float] = []
+        self.z_history: list[list[float]] = []  # [t, z] at each update, for the KPIs
         self.fingerprint = net_fingerprint(network.edge_ids, network.arc_src)
         self.warm_drives = 0
         if cfg.network.learned_warm_start is not None:
-            self.residuals.extend(load_learned(cfg.network.learned_warm_start, self.model, self.fingerprint))
+            saved = load_learned(cfg.network.learned_warm_start, self.model, self.fingerprint)
             self.warm_drives = self.model.drives
+            if cfg.network.learned_warm_start_z == "own":
+                self.carried = saved[-QUANTILE_WINDOW:]
+                if self.calibrate_z and len(self.carried) >= QUANTILE_MIN_LEGS:
+                    self.z = calibrated_z(self.carried, self.quantile)
+            else:
+                self.residuals.extend(saved)
 
     def hour(self, t: float, session: SumoSession, fleet: Iterable[VehicleId]) -> None:
         return None
@@ -222,8 +234,9 @@ class LearnedTimesUpdater:
             return
         est = self.model.estimate(t, self.prior_factors.at(t))
         if self.calibrate_z and len(self.residuals) >= QUANTILE_MIN_LEGS:
-            self.z = min(MAX_Z, max(MIN_Z, float(np.quantile(self.residuals, self.quantile))))
+            self.z = calibrated_z(self.residuals, self.quantile)
         self.network.set_learned_edge_times(est.mean, est.var, est.turn_extra, self.z, est.wait)
+        self.z_history.append([t, round(self.z, 4)])
         self.classes = est.classes
         self.updates += 1
         self.next_update = t + self.interval
@@ -249,11 +262,20 @@ class LearnedTimesUpdater:
                 "z": self.z,
                 "classes_at_last_update": self.classes,
                 "warm_start_drives": self.warm_drives,
+                "warm_start_errors_carried": len(self.carried),
+                "z_at_updates": self.z_history,
             }
         }
 
     def save(self, output_dir: Path) -> None:
-        save_learned(output_dir / LEARNED_FILE, self.model, self.fingerprint, list(self.residuals))
+        errors = [*self.carried, *self.residuals][-QUANTILE_WINDOW:]
+        save_learned(output_dir / LEARNED_FILE, self.model, self.fingerprint, errors)
+
+
+def calibrated_z(errors: Collection[float], quantile: float) -> float:
+    """The ``quantile`` of the fleet's standardized errors: the z at which mean + z sd
+    covers that share of its real drives (clipped to [MIN_Z, MAX_Z])."""
+    return min(MAX_Z, max(MIN_Z, float(np.quantile(np.fromiter(errors, float), quantile))))
 
 
 def times_updater(cfg: Config, network: SumoNetwork, calibration: SpeedCalibration | None) -> TimesUpdater:
