@@ -52,9 +52,10 @@ class RowStore:
 
     def __init__(self, folder: Path) -> None:
         self.folder = folder
-        self.time = np.load(folder / "time.npy", mmap_mode="r")
-        self.dist = np.load(folder / "dist.npy", mmap_mode="r")
-        self.pred = np.load(folder / "pred.npy", mmap_mode="r")
+        # plain arrays over the maps: a memmap's own indexing runs Python code per access
+        self.time = np.asarray(np.load(folder / "time.npy", mmap_mode="r"))
+        self.dist = np.asarray(np.load(folder / "dist.npy", mmap_mode="r"))
+        self.pred = np.asarray(np.load(folder / "pred.npy", mmap_mode="r"))
 
     def row(self, i: int) -> Row:
         return Row(time=self.time[i], dist=self.dist[i], pred=self.pred[i], var=None)
