@@ -21,8 +21,10 @@ earlier still; and the real ride of a request contains the wait-free legs betwee
 stops, each at least its lower bound. Unlike the real constraints the relaxed ones are
 monotone, which is why they hold for pairs even where downward closure does not.
 
-So a pair none of whose six stop orders passes, or a single request whose order fails,
-can be in no feasible bundle of this vehicle: skipping the search of such a bundle
+The test runs on the vehicle's fixed stops (passengers on board: their real ride limit,
+a deadline; pinned pre-bookings) plus one or two candidates, by a small depth-first
+search over their orders. A pair for which no order passes, or a single request, can be
+in no feasible bundle of this vehicle: skipping the search of such a bundle
 changes nothing, the search would have found no order. The test assumes travel times
 ``free · f(hour) + overhead`` with ``free`` obeying the triangle inequality, as the
 compiled search's leg matrices do unless the oracle plans on a quantile of learned times
