@@ -242,6 +242,14 @@ def test_repositioning_moves_idle_vehicles_in_sumo(tmp_path: Path):
     assert k["fleet"]["repositionings"] > 0
     assert k["unfinished"] == 0
     assert audit_run(tmp_path).strict_ok
+    # vehicles idle where their last drop-off ended are sent too, not only those parked
+    # at their start (once they were skipped, and repositioning all but never ran)
+    stops = pd.read_csv(tmp_path / "vehicle_stops.csv")
+    moves = pd.read_csv(tmp_path / "repositionings.csv")
+    after_service = [
+        m for m in moves.itertuples() if (stops[stops.vehicle == m.vehicle].departure <= m.time).any()
+    ]
+    assert after_service, "no vehicle was repositioned after serving a stop"
 
 
 def test_vehicle_early_for_a_prebooking_stays_available(tmp_path: Path):

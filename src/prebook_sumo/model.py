@@ -193,7 +193,7 @@ class VehiclePhase(StrEnum):
     * ``HOLDING``: parked with nothing to serve (at its start, a repositioning target or a
       stop that is no longer planned); a new plan applies at once.
     * ``IDLE``: parked where its last service ended, nothing left to do; a new plan applies
-      at once (but repositioning leaves it where it is).
+      at once, and repositioning may send it off at once.
     """
 
     DRIVING = "driving"

@@ -24,6 +24,7 @@ from prebook_sumo.model import (
     StopKind,
     TripSpec,
     VehicleId,
+    VehiclePhase,
     VehicleState,
 )
 from prebook_sumo.network.oracle import SumoNetwork
@@ -166,13 +167,15 @@ class Dispatch:
         self.repositioned_for.update(rejected)
         if not targets:
             return
-        states = {v.id: self.service.state(v, t) for v in self.vehicles.values()}
-        plans = {v.id: tuple(v.queue) for v in self.vehicles.values()}
+        # Candidates are the vehicles that can leave now: a service in progress is locked,
+        # but a vehicle idle where its last service ended leaves at once (most idle vehicles
+        # are: skipping them left repositioning with a few dozen moves a day).
+        movable = [v for v in self.vehicles.values() if v.phase is not VehiclePhase.SERVING]
+        states = {v.id: self.service.state(v, t) for v in movable}
+        plans = {v.id: tuple(v.queue) for v in movable}
         moves = self._timed(lambda: self.operator.reposition(t, list(states.values()), plans, targets))
         for move in moves:
             veh = self.vehicles[move.vehicle]
-            if veh.phase.at_stop and not veh.phase.parked:
-                continue
             if veh.phase.at_stop:
                 self.service.release(veh)
             start = states[veh.id].position
