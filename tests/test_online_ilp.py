@@ -197,3 +197,23 @@ def test_highs_solves_with_any_thread_count_in_one_process():
     for workers in (2, 1, 2, 1):
         sol = solve(model, BACKENDS["highs"], SolverOptions(time_limit=20.0, num_workers=workers))
         assert sol.optimal and sol.objective == want, (workers, sol.status)
+
+
+def test_split_keeps_part_one_when_part_two_finds_nothing():
+    """Part two (cheapest plans for the most served) timing out must not throw away part
+    one's answer for the previous plans: the batch still serves the most new requests."""
+    rng = random.Random(5)
+    model = rewarded_model(rng, 10**8)
+    parts = lexicographic_split(model)
+    assert parts is not None and model.may
+    highs = BACKENDS["highs"]
+
+    def part_two_times_out(m, options):
+        return None if m.min_may else highs(m, options)
+
+    sol = solve(model, part_two_times_out, OPTIONS)
+    first = highs(parts[0], OPTIONS)
+    assert sol.status == "split:first-only" and not sol.optimal
+    assert sol.chosen == first.chosen and model.is_feasible(sol.chosen)
+    served = lambda chosen: sum(len(model.columns[k].covers & model.may) for k in chosen)  # noqa: E731
+    assert served(sol.chosen) == -first.objective > served(model.hint)

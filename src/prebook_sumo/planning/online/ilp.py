@@ -152,7 +152,15 @@ def _solve_split(
     second_model = replace(cheapest, hint=hint, min_may=k_most)
     second = backend(second_model, _left(options, t0))
     if second is None:
-        return None
+        if first is None:
+            return None
+        # part two found nothing in the time left (HiGHS takes no start with a min_may row):
+        # part one's plan is feasible in ``model`` and serves the most, so it beats the
+        # previous plans, which would turn away every new request of the batch
+        log.warning("assignment ILP: the cheapest plan for %d served not found in time; keeping part one's", k_most)
+        return AssignmentSolution(
+            first.chosen, model.cost(first.chosen), False, "split:first-only", time.perf_counter() - t0
+        )
     optimal = second.optimal and (first is None or first.optimal)
     status = second.status if first is None or first.optimal else first.status
     return AssignmentSolution(
