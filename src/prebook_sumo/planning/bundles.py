@@ -268,9 +268,16 @@ def grow_bundles(
     t0 = -math.inf if vehicle is None else vehicle.time
     waiting = {r for r, t in by_id.items() if t.earliest_pickup > t0}
 
-    def tries(level: list[Bundle]) -> Iterator[tuple[Bundle, list[Bundle]]]:
-        """The next grade's bundles to search, in order, each with the sub-bundles it
-        may be grown from. Depends only on the previous grade's pool, not on this one's."""
+    def subs_of(bundle: Bundle, sub: Bundle) -> list[Bundle]:
+        """The sub-bundles ``bundle`` may be grown from, ``sub`` (the one it was found
+        from) first, then the others in the candidates' order, not the set's: the first of
+        equally good insertions wins, and a set of ids iterates in per-process hash order."""
+        return [sub, *(bundle - {x} for x in sorted(sub, key=order.__getitem__))]
+
+    def tries(level: list[Bundle]) -> Iterator[tuple[Bundle, Bundle]]:
+        """The next grade's bundles to search, in order, each with the sub-bundle it was
+        found from (only insertion above ``exact_max_stops`` needs the others, so they are
+        made there). Depends only on the previous grade's pool, not on this one's."""
         seen: set[Bundle] = set()
         for sub in level:
             sub_waits = fixed_waits or not waiting.isdisjoint(sub)
@@ -290,9 +297,7 @@ def grow_bundles(
                 if not lenient and not all(bundle - {x} in pool for x in sub):
                     continue
                 seen.add(bundle)
-                # sub-bundles in the candidates' order, not the set's: the first of equally
-                # good insertions wins, and a set of ids iterates in per-process hash order
-                yield bundle, [sub, *(bundle - {x} for x in sorted(sub, key=order.__getitem__))]
+                yield bundle, sub
 
     for _grade in range(2, max_grade + 1):
         nxt: list[Bundle] = []
@@ -308,13 +313,13 @@ def grow_bundles(
                 exact_ones = [b for b, _ in chunk if dfs_sized(b)]
                 adds = [[by_id[r] for r in sorted(b, key=order.__getitem__)] for b in exact_ones]
                 found = dict(zip(exact_ones, fast.best_many(adds), strict=True))
-            for bundle, subs in chunk:
+            for bundle, sub in chunk:
                 if len(pool) >= cap:
                     break
                 if bundle in found:
                     result = found[bundle]
                 else:
-                    result = exact(bundle) if dfs_sized(bundle) else inserted(bundle, subs)
+                    result = exact(bundle) if dfs_sized(bundle) else inserted(bundle, subs_of(bundle, sub))
                 if result is not None:
                     pool[bundle] = result
                     nxt.append(bundle)
