@@ -72,22 +72,26 @@ class Provenance:
 
     @classmethod
     def of_checkout(cls) -> Provenance:
-        """``git describe --always --dirty`` of the package's source tree (None when the
-        package is not installed from a git checkout)."""
-        here = Path(__file__).resolve().parent
-        try:
-            out = subprocess.run(
-                ["git", "describe", "--always", "--dirty", "--abbrev=40"],
-                cwd=here,
-                capture_output=True,
-                text=True,
-                timeout=10,
-                check=False,
-            )
-        except (OSError, subprocess.SubprocessError):
+        """The commit of the package's checkout, ``-dirty`` if the package's own source
+        differs from it (None when it is not installed from a git checkout). Only the
+        package counts: a sweep rewrites its committed record (report, resolved study) as
+        it goes, which made ``git describe --dirty`` flag every run after the first."""
+        here = Path(__file__).resolve().parents[1]
+
+        def git(*args: str) -> subprocess.CompletedProcess[str] | None:
+            try:
+                return subprocess.run(
+                    ["git", *args], cwd=here, capture_output=True, text=True, timeout=10, check=False
+                )
+            except (OSError, subprocess.SubprocessError):
+                return None
+
+        head = git("rev-parse", "HEAD")
+        if head is None or head.returncode != 0 or not head.stdout.strip():
             return cls(None, __version__)
-        commit = out.stdout.strip() if out.returncode == 0 else None
-        return cls(commit or None, __version__)
+        diff = git("diff", "--quiet", "HEAD", "--", ".")
+        dirty = diff is None or diff.returncode != 0
+        return cls(head.stdout.strip() + ("-dirty" if dirty else ""), __version__)
 
 
 def record_run(run_dir: Path, record_dir: Path, provenance: Provenance) -> None:
