@@ -145,6 +145,34 @@ def test_calibration_cache_falls_back_to_the_user_cache(tmp_path: Path, monkeypa
     assert _read_cache(files[1], "other key") is None
 
 
+def test_calibration_cache_keeps_every_key(tmp_path: Path):
+    """Two configs on one net (different factors, so different keys) both stay cached: the
+    second does not evict the first (which made every other run probe SUMO again)."""
+    files = _cache_files(tmp_path / "x.net.xml", "a" * 64)
+    hourly, constant = (
+        SpeedCalibration((1.6, 3.3), (0.9, 0.4), (1.0, 1.0)),
+        SpeedCalibration((2.53,), (0.5,), (1.0,)),
+    )
+    _write_cache(files, "a" * 64, hourly)
+    _write_cache(files, "b" * 64, constant)
+    assert _read_cache(files[0], "a" * 64) == hourly
+    assert _read_cache(files[0], "b" * 64) == constant
+    assert _read_cache(files[0], "c" * 64) is None
+
+
+def test_calibration_cache_reads_the_one_key_layout(tmp_path: Path):
+    """Cache files written before every key was kept are still read (and extended)."""
+    import json
+
+    file = tmp_path / "x.net.calibration.json"
+    old = {"factors": [2.0], "speed_factors": [0.6], "median_ratio_after": [1.0]}
+    file.write_text(json.dumps({"key": "a" * 64, "calibration": old}))
+    assert _read_cache(file, "a" * 64) == SpeedCalibration((2.0,), (0.6,), (1.0,))
+    _write_cache((file,), "b" * 64, SpeedCalibration((3.0,), (0.4,), (1.0,)))
+    assert _read_cache(file, "a" * 64) == SpeedCalibration((2.0,), (0.6,), (1.0,))
+    assert _read_cache(file, "b" * 64) == SpeedCalibration((3.0,), (0.4,), (1.0,))
+
+
 def test_version_has_one_source() -> None:
     """The installed metadata, the package and the changelog's latest entry agree."""
     meta = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]

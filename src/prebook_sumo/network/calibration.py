@@ -8,8 +8,8 @@ drives of random trips at a grid of speed factors (one SUMO run), and for each `
 speed factor at which the median of (SUMO time / expected time) is 1, interpolated on
 the grid. The result is cached next to the net (or, where the net's folder is read-only,
 as for the demo net inside an installed package, in the user's cache folder), keyed by
-what it depends on. The measurement takes one SUMO run per grid point (~54 s on
-Manhattan), so it shows a progress bar.
+what it depends on (one file holds the calibrations of every key). The measurement takes
+one SUMO run per grid point (~54 s on Manhattan), so it shows a progress bar.
 """
 
 from __future__ import annotations
@@ -26,6 +26,7 @@ import tempfile
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import asdict, dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 from tqdm import tqdm
@@ -157,23 +158,41 @@ def _cache_files(net_file: Path, key: str) -> tuple[Path, ...]:
 
 
 def _read_cache(cache_file: Path, key: str) -> SpeedCalibration | None:
-    if not cache_file.is_file():
+    c = _cached_entries(cache_file).get(key)
+    if c is None:
         return None
     try:
+        return SpeedCalibration(
+            tuple(c["factors"]), tuple(c["speed_factors"]), tuple(c["median_ratio_after"])
+        )
+    except (TypeError, KeyError):
+        return None
+
+
+def _cached_entries(cache_file: Path) -> dict[str, Any]:
+    """The calibrations a cache file holds, by key. One file per net holds every key, not
+    the latest only: runs of two configs with different factors on one net (e.g. hourly
+    and constant) each replaced the other's entry, so every other run probed SUMO again
+    (~55 s on Manhattan). Files of the older one-key layout are read too."""
+    if not cache_file.is_file():
+        return {}
+    try:
         data = json.loads(cache_file.read_text())
-        if data.get("key") == key:
-            c = data["calibration"]
-            return SpeedCalibration(
-                tuple(c["factors"]), tuple(c["speed_factors"]), tuple(c["median_ratio_after"])
-            )
-    except (OSError, ValueError, KeyError):
-        pass
-    return None
+    except (OSError, ValueError):
+        return {}
+    if not isinstance(data, dict):
+        return {}
+    if isinstance(data.get("calibrations"), dict):
+        return data["calibrations"]
+    if isinstance(data.get("key"), str) and isinstance(data.get("calibration"), dict):
+        return {data["key"]: data["calibration"]}
+    return {}
 
 
 def _write_cache(cache_files: Sequence[Path], key: str, cal: SpeedCalibration) -> None:
-    text = json.dumps({"key": key, "calibration": asdict(cal)}, indent=1, default=float)
     for cache_file in cache_files:
+        entries = _cached_entries(cache_file) | {key: asdict(cal)}
+        text = json.dumps({"calibrations": entries}, indent=1, default=float)
         try:  # atomic: parallel runs may calibrate the same net
             cache_file.parent.mkdir(parents=True, exist_ok=True)
             tmp_file = cache_file.with_suffix(f".{os.getpid()}.tmp")
