@@ -1,14 +1,16 @@
 """Where a co-simulation run's wall time goes: SUMO, bundle building, ILP, offline
 planning, repositioning, I/O and the rest; batch times, columns per batch, peak memory.
 
-    python benchmarks/bench_day.py [CONFIG] [--hours H] [--set key=value ...] [--output DIR]
-                                   [--record FILE.npz]
+    python benchmarks/bench_day.py [CONFIG] [--hours H | --stop-after H] [--set key=value ...]
+                                   [--output DIR] [--record FILE.npz]
 
 CONFIG defaults to ``configs/manhattan_base.yaml`` (the whole base day; build its net and
 demand first, see that file). ``--hours H`` simulates only the first ``H`` hours from
-``simulation.start``. ``--record FILE.npz`` dumps reduced copies of the online batches (their busiest
-vehicles, new requests and travel times) for replay tests, see
-``prebook_sumo.planning.recording``.
+``simulation.start`` (requests outside that window are not loaded, so the plans are
+short); ``--stop-after H`` stops the run after ``H`` hours of the configured period instead
+(the plans then hold its whole pre-booked day, as a day's run has them). ``--record
+FILE.npz`` dumps reduced copies of the online batches (their busiest vehicles, new
+requests and travel times) for replay tests, see ``prebook_sumo.planning.recording``.
 The split comes from counters in the operator (:class:`OperatorTimings`), the run
 outputs (``io_seconds``) and the loop (``sumo_seconds``); timing lives here, never in tests.
 """
@@ -35,6 +37,7 @@ def main() -> None:
     ap.add_argument("config", nargs="?", type=Path, default=ROOT / "configs" / "manhattan_base.yaml")
     ap.add_argument("--hours", type=float, default=None, help="hours from simulation.start")
     ap.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE")
+    ap.add_argument("--stop-after", type=float, default=None, help="stop after H hours (whole-period plans)")
     ap.add_argument("--output", type=Path, default=None, help="run folder (default: a temporary one)")
     ap.add_argument("--record", type=Path, default=None, help="dump every batch's inputs to this file")
     ap.add_argument("--record-vehicles", type=int, default=2, help="vehicles kept per recorded batch")
@@ -48,12 +51,15 @@ def main() -> None:
     out = args.output or Path(tmp.name)
     t0 = time.perf_counter()
     with CoSimulation(cfg, out, progress=False) as sim:
+        # the SUMO speed calibration belongs to the setup: probed once (~1 min on Manhattan)
+        # and cached; the run's start then reads the cache again (its key hashes the net)
+        sim.scenario.speed_calibration()
         setup = time.perf_counter() - t0
         recorder = None
         if args.record is not None:
             recorder = BatchRecorder(sim.network, sim.params, args.record_vehicles)
             sim.operator.record = recorder
-        sim.run()
+        sim.run(None if args.stop_after is None else cfg.simulation.start + 3600 * args.stop_after)
         result = sim.finish()
     total = time.perf_counter() - t0
     if recorder is not None:
