@@ -44,6 +44,38 @@ def test_oracle_matches_sumo_findroute(demo_network, tmp_path: Path):
     assert np.median(errors) <= 0.05
 
 
+@pytest.mark.sumo
+def test_session_finds_vehicles_removed_between_and_in_steps(demo_network, tmp_path: Path):
+    """vanished() names a vehicle removed through the API between two steps (a fault) and
+    one SUMO removed in a step (the end of its route), each once; not one pulling out of
+    its parking stop, nor the parked ones."""
+    from prebook_sumo.sumo import StopPlacement
+
+    edge = max(demo_network.edge_ids, key=demo_network.edge_length)
+    fleet = ["a", "b", "c"]
+    with SumoSession(DEMO_NET, tmp_path, begin=0, step_length=1, seed=1, edgedata_period=900) as s:
+        for k, vid in enumerate(fleet):
+            s.add_parked_vehicle(vid, StopPlacement(edge, 20.0 + 15 * k))
+        for _ in range(30):
+            s.step()
+        assert s.vanished(fleet) == []  # the first call checks every vehicle
+        s.api.vehicle.remove("a")
+        s.step()
+        assert s.vanished(fleet) == ["a"]
+        fleet.remove("a")
+        s.resume("b")  # drives to the end of its one-edge route, where SUMO removes it
+        steps = 0
+        while not s.vanished(fleet):
+            assert steps < 300, "vehicle b never reached the end of its route"
+            s.step()
+            steps += 1
+        assert steps > 1  # pulling out of its stop and driving it was still known
+        assert s.vanished(fleet) == ["b"]  # gone stays gone, like "a" before
+        s.step()
+        assert s.vanished(fleet) == ["b"] and s.vanished(["c"]) == []
+        assert s.api.vehicle.getRoadID("c") == edge
+
+
 def test_oracle_route_is_connected(demo_network):
     """Routes are edge sequences SUMO can drive (consecutive edges are connected)."""
     import sumolib

@@ -101,6 +101,9 @@ class SumoSession(SumoProcess):
         self.gui = gui
         self.load_state = load_state  # a saved state to start from (at ``begin``, its time)
         self.subscribed: set[str] = set()  # vehicles whose road is subscribed
+        # vehicles SUMO reported removed since the last vanished() (None: not asked yet)
+        self._removed: set[str] | None = None
+        self._gone: set[str] = set()  # vehicles vanished() found unknown to SUMO
         # added to SUMO's odometers after a state was loaded (it keeps them to 2 decimals)
         self.odometer_offset: dict[str, float] = {}
         super().__init__()
@@ -212,20 +215,44 @@ class SumoSession(SumoProcess):
     def present(self) -> set[str]:
         return set(self.api.vehicle.getIDList())
 
-    def vanished(self, fleet: Iterable[str]) -> list[str]:
+    def step(self) -> float:
+        """One SUMO step (see :meth:`SumoProcess.step`). Once :meth:`vanished` has been
+        asked, the vehicles SUMO reports removed ("arrived") before the step (through the
+        API, e.g. a fault in a step hook: the step clears that list) and in it are kept
+        for the next :meth:`vanished`."""
+        removed = self._removed
+        if removed is None:
+            return super().step()
+        arrived = self.api.simulation.getArrivedIDList
+        removed.update(arrived())
+        t = super().step()
+        removed.update(arrived())
+        return t
+
+    def vanished(self, fleet: Collection[str]) -> list[str]:
         """The vehicles of ``fleet`` SUMO no longer knows (removed by SUMO, e.g. after a
         failed teleport, or through libsumo), in ``fleet`` order. A vehicle pulling out of
-        a parking stop is missing from SUMO's vehicle list for a step but still known."""
+        a parking stop is missing from SUMO's vehicle list for a step but still known.
+
+        The first call checks every vehicle; later ones only those SUMO reported removed
+        since the call before (see :meth:`step`): reading the vehicle list every step
+        cost ~45 us on Manhattan, the removed list ~1 us (and is empty on most steps)."""
         api = self.api
-        present = set(api.vehicle.getIDList())
-        out = []
-        for vid in fleet:
-            if vid not in present:
-                try:
-                    api.vehicle.getRoadID(vid)
-                except api.TraCIException:
-                    out.append(vid)
-        return out
+        removed = self._removed
+        if removed is None:
+            suspects: Iterable[str] = fleet
+            self._removed = set()
+        elif not removed:
+            suspects = ()
+        else:
+            suspects = [vid for vid in fleet if vid in removed]
+            removed.clear()
+        for vid in suspects:
+            try:  # raises only for a vehicle SUMO does not know (any more)
+                api.vehicle.getRoadID(vid)
+            except api.TraCIException:
+                self._gone.add(vid)
+        return [vid for vid in fleet if vid in self._gone] if self._gone else []
 
     def state(self, vid: str) -> SumoState:
         v = self.api.vehicle
