@@ -13,14 +13,14 @@ import numpy as np
 import pytest
 
 from prebook_sumo.config import AlonsoMoraConfig
-from prebook_sumo.model import Onboard, Position, Request, RequestKind, VehicleState
+from prebook_sumo.model import Onboard, Position, Request, RequestKind, Stop, StopKind, VehicleState
 from prebook_sumo.network.oracle import SumoNetwork, TravelTimeFactors
 from prebook_sumo.planning import kernel
 from prebook_sumo.planning.bundles import best_schedule, grow_bundles
 from prebook_sumo.planning.kernel import BatchLegs
 from prebook_sumo.planning.online.alonso_mora import AlonsoMoraAssigner
 from prebook_sumo.planning.operator import _planned_start
-from prebook_sumo.planning.schedule import evaluate, make_trip, stops_for
+from prebook_sumo.planning.schedule import evaluate, make_trip, relaxed_arrivals, stops_for
 
 from conftest import DEMO_NET
 from fakes import PARAMS, PlaneOracle, pos
@@ -176,6 +176,27 @@ def test_planned_start_equals_relaxed_evaluation():
             assert _planned_start(veh, plan, k, trips, ORACLE, PARAMS) == want
             n_feasible += ev.feasible
             n_infeasible += not ev.feasible
+    assert n_feasible > 50 and n_infeasible > 50
+
+
+def test_relaxed_arrivals_equal_relaxed_evaluation():
+    """The loop's record of a plan's arrivals is evaluate's (relaxed) arrivals, or None
+    where that evaluation is infeasible (broken structure or capacity)."""
+    rng = random.Random(4)
+    n_feasible = n_infeasible = 0
+    for _ in range(600):
+        veh, fixed, add, trips = random_case(rng, rng.randint(1, 4), rng.random() < 0.5)
+        stops = [*fixed, *(s for t in add for s in stops_for(t))]
+        rng.shuffle(stops)
+        if rng.random() < 0.2 and stops:
+            stops.append(stops[0])  # a stop twice
+        if rng.random() < 0.1:
+            stops.append(Stop(StopKind.PICKUP, "unknown", stops[0].position if stops else veh.position))
+        ev = evaluate(veh, stops, trips, ORACLE, PARAMS, with_timings=True, relaxed=True)
+        want = [timing.arrival for timing in ev.timings] if ev.feasible else None
+        assert relaxed_arrivals(veh, stops, trips, ORACLE, PARAMS) == want
+        n_feasible += ev.feasible
+        n_infeasible += not ev.feasible
     assert n_feasible > 50 and n_infeasible > 50
 
 

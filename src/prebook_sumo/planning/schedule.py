@@ -154,6 +154,47 @@ def evaluate(
     return Evaluation(True, "", objective, distance, t, pos, tuple(timings), tuple(dropped))
 
 
+def relaxed_arrivals(
+    vehicle: VehicleState,
+    stops: Sequence[Stop],
+    trips: Mapping[RequestId, TripSpec],
+    oracle: NetworkOracle,
+    params: ServiceParams,
+) -> list[float] | None:
+    """``[t.arrival for t in evaluate(..., with_timings=True, relaxed=True).timings]``, or
+    ``None`` where that evaluation is infeasible (structure or capacity), with the same
+    operations but no distances and no objective: the loop records a new plan's arrival
+    times (whole-day pre-booked plans, at every batch) with it."""
+    pos, t = vehicle.position, vehicle.time
+    open_ = {ob.request_id for ob in vehicle.onboard}
+    if len(open_) > params.capacity:
+        return None
+    picked: set[RequestId] = set()
+    arrivals: list[float] = []
+    for stop in stops:
+        trip = trips.get(stop.request_id)
+        if trip is None:
+            return None
+        arrival = t + oracle.travel_time(pos, stop.position, t)
+        start = arrival
+        if stop.kind is StopKind.PICKUP:
+            if stop.request_id in open_ or stop.request_id in picked:
+                return None
+            start = max(arrival, trip.earliest_pickup)
+            picked.add(stop.request_id)
+            open_.add(stop.request_id)
+            if len(open_) > params.capacity:
+                return None
+        else:
+            if stop.request_id not in open_:
+                return None
+            open_.discard(stop.request_id)
+        t = start + params.boarding_time
+        pos = stop.position
+        arrivals.append(arrival)
+    return None if open_ else arrivals
+
+
 def insertions(stops: Schedule, pickup: Stop, dropoff: Stop, first: int = 0) -> Iterator[Schedule]:
     """Every schedule that inserts ``pickup`` and later ``dropoff`` into ``stops`` without
     reordering them, pick-up not before index ``first`` (stops before it are fixed)."""

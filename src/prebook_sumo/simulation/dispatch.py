@@ -28,7 +28,7 @@ from prebook_sumo.model import (
 )
 from prebook_sumo.network.oracle import SumoNetwork
 from prebook_sumo.planning.operator import Operator
-from prebook_sumo.planning.schedule import Schedule, evaluate, make_trip
+from prebook_sumo.planning.schedule import Schedule, make_trip, relaxed_arrivals
 from prebook_sumo.results.repositionings import RepositionRow
 from prebook_sumo.simulation.commands import send_to
 from prebook_sumo.simulation.fleet import Vehicle
@@ -136,11 +136,11 @@ class Dispatch:
     def _remember_eta(self, veh: Vehicle, state: VehicleState, t: float) -> None:
         with self.network.expected_times():  # an ETA is the expected arrival, not a quantile
             trips, params = self.operator.trips, self.params
-            ev = evaluate(state, veh.queue, trips, self.network, params, with_timings=True, relaxed=True)
-        if ev.feasible:
+            arrivals = relaxed_arrivals(state, veh.queue, trips, self.network, params)
+        if arrivals is not None:
             learn = self.service.times.learns_legs
             sd = self._leg_sd(state, veh.queue[0].position) if learn and veh.queue else 0.0
-            veh.remember_plan(t, [timing.arrival for timing in ev.timings], learn=learn, leg_sd=sd)
+            veh.remember_plan(t, arrivals, learn=learn, leg_sd=sd)
 
     def _leg_sd(self, state: VehicleState, to: Position) -> float:
         """The standard deviation the oracle gives the drive to the next stop (0 unless
