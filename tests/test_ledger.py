@@ -107,3 +107,27 @@ def test_a_lost_vehicle_ends_its_accepted_and_onboard_customers():
         with pytest.raises(LedgerError):
             ledger.lose_vehicle(rid, 110.0)
     assert ledger.has_open() is True  # "c" is still pending
+
+
+def test_has_open_follows_every_way_a_request_closes():
+    """has_open() (a count kept as statuses change) agrees with a scan of the records as
+    requests are rejected, served and lost, and after a refused change."""
+    ledger = Ledger(_trips("a", "b", "c", "d"))
+
+    def scan() -> bool:
+        return any(r.status.is_open for r in ledger)
+
+    ledger.reject("a", 1.0)
+    ledger.accept("b", 1.0)
+    ledger.accept("c", 1.0)
+    ledger.pick_up("b", "v1", arrival=5.0, pickup_time=5.0)
+    with pytest.raises(LedgerError):
+        ledger.reject("b", 6.0)  # refused: nothing changes
+    ledger.drop_off("b", 9.0)
+    ledger.lose_vehicle("c", 9.0)
+    assert ledger.has_open() is scan() is True  # "d" is still pending
+    ledger.accept("d", 10.0)
+    ledger.pick_up("d", "v2", arrival=11.0, pickup_time=12.0)
+    assert ledger.has_open() is scan() is True
+    ledger.lose_vehicle("d", 13.0)
+    assert ledger.has_open() is scan() is False

@@ -190,8 +190,10 @@ class Vehicle:
         return None
 
     def service_due(self, t: float) -> bool:
-        """A service ends, or a waiting vehicle must move on with its plan, at ``t``."""
-        return self.phase.at_stop and self.service_end <= t and (bool(self.queue) or self.phase is P.SERVING)
+        """A service ends, or a waiting vehicle must move on with its plan, at ``t``.
+        (Asked of every vehicle at every step: plain comparisons, no phase properties.)"""
+        phase = self.phase
+        return phase is not P.DRIVING and self.service_end <= t and (bool(self.queue) or phase is P.SERVING)
 
     def remember_plan(self, t: float, arrivals: Sequence[float], *, learn: bool, leg_sd: float = 0.0) -> None:
         """The arrival times the new plan (made at ``t``) predicts for its queue; with

@@ -42,6 +42,9 @@ class Ledger:
         self._records: dict[RequestId, RequestRecord] = {t.id: RequestRecord(t) for t in trips}
         self._sink = sink
         self.events: list[RequestEvent] = []
+        # records with an open status: the loop asks has_open() at every step after the
+        # end of the day, and a scan of a day's 20,000 records each time added up
+        self._open = sum(r.status.is_open for r in self._records.values())
 
     # -- reading -----------------------------------------------------------------------
     def __getitem__(self, rid: RequestId) -> RequestRecord:
@@ -64,7 +67,7 @@ class Ledger:
 
     def has_open(self) -> bool:
         """Some customer is still owed an answer, a pick-up or a drop-off."""
-        return any(r.status.is_open for r in self._records.values())
+        return self._open > 0
 
     def counts(self) -> dict[str, int]:
         served = sum(r.status is S.SERVED for r in self._records.values())
@@ -111,6 +114,7 @@ class Ledger:
             raise LedgerError(f"request {rid}: {rec.status} → {status} is not allowed")
         new = replace(rec, status=status, **fields)  # type: ignore[arg-type]
         self._records[rid] = new
+        self._open -= rec.status.is_open and not status.is_open  # no status reopens (NEXT)
         arrival = new.pickup_arrival if status is S.ONBOARD else math.nan
         self._emit(RequestEvent(t, rid, status, new.vehicle, arrival))
 
