@@ -158,12 +158,12 @@ def test_calibration_cache_keeps_every_key(tmp_path: Path):
     assert _read_cache(files[0], "a" * 64) == hourly
     assert _read_cache(files[0], "b" * 64) == constant
     assert _read_cache(files[0], "c" * 64) is None
+    old_reader = json.loads(files[0].read_text())  # what versions before every key read
+    assert old_reader["key"] == "b" * 64 and old_reader["calibration"]["speed_factors"] == [0.5]
 
 
 def test_calibration_cache_reads_the_one_key_layout(tmp_path: Path):
     """Cache files written before every key was kept are still read (and extended)."""
-    import json
-
     file = tmp_path / "x.net.calibration.json"
     old = {"factors": [2.0], "speed_factors": [0.6], "median_ratio_after": [1.0]}
     file.write_text(json.dumps({"key": "a" * 64, "calibration": old}))

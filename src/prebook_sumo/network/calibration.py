@@ -192,7 +192,9 @@ def _cached_entries(cache_file: Path) -> dict[str, Any]:
 def _write_cache(cache_files: Sequence[Path], key: str, cal: SpeedCalibration) -> None:
     for cache_file in cache_files:
         entries = _cached_entries(cache_file) | {key: asdict(cal)}
-        text = json.dumps({"calibrations": entries}, indent=1, default=float)
+        # "key"/"calibration": the one-key layout of older versions (they read those)
+        data = {"key": key, "calibration": asdict(cal), "calibrations": entries}
+        text = json.dumps(data, indent=1, default=float)
         try:  # atomic: parallel runs may calibrate the same net
             cache_file.parent.mkdir(parents=True, exist_ok=True)
             tmp_file = cache_file.with_suffix(f".{os.getpid()}.tmp")
