@@ -13,7 +13,7 @@ import pytest
 from prebook_sumo.config import load_config
 from prebook_sumo.data.demand import synthetic_requests, write_requests
 from prebook_sumo.errors import ConfigError
-from prebook_sumo.model import Position
+from prebook_sumo.model import Position, Stop, StopKind
 from prebook_sumo.network.learned_times import (
     LEARNED_FILE,
     PRIOR_WEIGHT,
@@ -27,6 +27,7 @@ from prebook_sumo.network.learned_times import (
 from prebook_sumo.network.oracle import SumoNetwork
 from prebook_sumo.results.audit import audit_run
 from prebook_sumo.simulation.loop import run
+from prebook_sumo.simulation.service import departure_leg
 from prebook_sumo.simulation.times import LearnedTimesUpdater
 
 from conftest import DEMO_CONFIG, DEMO_NET
@@ -209,6 +210,11 @@ def test_learned_times_beat_calibrated_factors_under_signals(tmp_path: Path, sig
     assert warm["warm_start_drives"] == info["drives"]
     assert warm["drives"] > 2 * info["drives"] - 100  # its own drives on top
     assert warm["updates"] > info["updates"]  # learned times from the first batch on
+    # z from the drives re-planned en route only: far fewer errors than from every drive
+    assert info["z_drives"] == "all"
+    driving = _run(tmp_path / "driving", signal_net, bg, [*learned_mode, "network.learned_z_drives=driving"])
+    seen = driving["learned_travel_times"]["z_legs_seen"], info["z_legs_seen"]
+    assert 3 * seen[0] < seen[1], seen
 
 
 def test_a_drive_from_mid_edge_still_waits_at_its_end(demo_network) -> None:
@@ -299,3 +305,48 @@ def test_a_warm_start_sets_z_from_its_own_drives_if_asked(tmp_path: Path, demo_n
     assert z["saved", "2000 own"] == pytest.approx(z["own", "2000 own"])
     with pytest.raises(ConfigError, match="learned_warm_start_z"):
         load_config(DEMO_CONFIG, [*mode, "network.learned_warm_start_z=both"])
+
+
+def test_a_departure_plans_the_leg_on_the_mean_with_its_sd() -> None:
+    """The drive planned when a vehicle pulls out of a stop: the next stop's key, the
+    departure time, the arrival on the mean and the sd of the leg (mean + z sd is what the
+    planners see); no next stop, no leg; planning on the mean, no sd."""
+    net = SumoNetwork(DEMO_NET, leg_overhead=0.0)
+    n = len(net.edge_ids)
+    rng = np.random.default_rng(8)
+    mean = net.free_time * (1 + rng.random(n))
+    net.set_learned_edge_times(mean, (0.3 * mean) ** 2, None, 1.2816)
+    r = random.Random(3)
+    a, b, c = (Position(e, round(net.edge_length(e) / 2, 2)) for e in r.sample(net.edge_ids, 3))
+    queue = [Stop(StopKind.PICKUP, "r1", b), Stop(StopKind.DROPOFF, "r1", c)]
+    key, plan_t, planned, sd = departure_leg(queue, a, 500.0, net)  # type: ignore[misc]
+    with net.expected_times():
+        expected = net.travel_time(a, b, 500.0)
+    assert key == ("r1", StopKind.PICKUP) and plan_t == 500.0
+    assert planned == pytest.approx(500.0 + expected)
+    assert sd > 1.0 and net.travel_time(a, b, 500.0) == pytest.approx(expected + 1.2816 * sd)
+    assert departure_leg([], a, 500.0, net) is None
+    net.set_learned_edge_times(mean, (0.3 * mean) ** 2, None, 0.0)
+    assert departure_leg(queue, a, 500.0, net)[3] == 0.0  # type: ignore[index]
+
+
+@pytest.mark.parametrize(("drives", "counted"), [("driving", False), ("all", True)])
+def test_departures_teach_z_only_with_all_drives_and_learned_times(drives: str, counted: bool) -> None:
+    """Drives planned at a departure count for z with learned_z_drives all, and only once
+    the planners see learned times (not the pre-booking plan on the hourly factors)."""
+    net = SumoNetwork(DEMO_NET, leg_overhead=0.0)
+    mode = [
+        "network.travel_times=learned",
+        "network.learned_min_drives=10",
+        f"network.learned_z_drives={drives}",
+    ]
+    upd = LearnedTimesUpdater(load_config(DEMO_CONFIG, mode), net)
+    assert not upd.learns_departures and not upd.learns_legs
+    k = 0
+    i, j = int(net.arc_src[k]), next(b for (_, b), kk in net.arc_of.items() if kk == k)
+    for _ in range(20):
+        upd.model.add(Traversal(i, j, 0.0, 3 * net.free_time[i] + float(net.arc_fixed[k])))
+    upd.batch(60.0, None)  # type: ignore[arg-type]  # the learned updater reads no SUMO here
+    assert upd.learns_legs and upd.learns_departures is counted
+    with pytest.raises(ConfigError, match="learned_z_drives"):
+        load_config(DEMO_CONFIG, [*mode[:2], "network.learned_z_drives=some"])

@@ -113,6 +113,15 @@ class NetworkConfig:
         "while the saved sums still warm the edge means and variances: for an earlier run under "
         "other traffic (another hour, a lighter background)",
     )
+    learned_z_drives: Literal["driving", "all"] = _f(
+        "all",
+        "travel_times=learned: the drives whose standardized errors set z. driving = only drives "
+        "planned while the vehicle was driving (a new plan en route) whose next stop did not change "
+        "until it got there: ~40-140 an hour of 200 vehicles, so z moves by +-0.4 from run to run; "
+        "all = also every stop-to-stop drive, planned (mean and sd of the leg) when the vehicle "
+        "pulls out of a stop, against its realized arrival: ~10x as many, z within minutes of "
+        "the first learned times, and a warm start needs no saved errors",
+    )
     live_interval: float = _f(
         300.0,
         "travel_times=live or learned: seconds between updates of the operator's edge times",

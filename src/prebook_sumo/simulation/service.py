@@ -27,7 +27,7 @@ from prebook_sumo.model import (
 )
 from prebook_sumo.network.oracle import SumoNetwork
 from prebook_sumo.simulation.commands import divertible_state, push_plan
-from prebook_sumo.simulation.fleet import Vehicle
+from prebook_sumo.simulation.fleet import PlannedKey, Vehicle
 from prebook_sumo.simulation.ledger import Ledger
 from prebook_sumo.simulation.record import Counters, stop_event
 from prebook_sumo.simulation.times import TimesUpdater
@@ -107,13 +107,15 @@ class StopService:
             return
         self.release(veh)
         self.push(veh, veh.stop_pos)
+        if self.times.learns_departures and not veh.plan_pending:
+            veh.leg_plan = departure_leg(veh.queue, veh.stop_pos, t, self.network)
 
     def release(self, veh: Vehicle) -> None:
         self.session.resume(veh.id)
         veh.release(self.session.odometer(veh.id))
 
     def log_stop(self, veh: Vehicle) -> None:
-        if veh.leg_plan is not None:  # the drive to this stop, for the live ETA correction
+        if veh.leg_plan is not None:  # the drive to this stop: live ETA correction, learned z
             key, plan_t, planned_t, sd = veh.leg_plan
             if key in {(s.request_id, s.kind) for s in veh.serving}:
                 self.times.leg(plan_t, planned_t, veh.arrival, sd)
@@ -144,3 +146,21 @@ class StopService:
 
     def state(self, veh: Vehicle, t: float) -> VehicleState:
         return divertible_state(veh, t, self.session, self.network)
+
+
+def departure_leg(
+    queue: Sequence[Stop], start: Position, t: float, network: SumoNetwork
+) -> tuple[PlannedKey, float, float, float] | None:
+    """The drive to the next stop as planned when the vehicle pulls out of ``start`` at
+    ``t``: (the stop's key, ``t``, the arrival on the mean, the leg's sd). The errors of
+    these drives set the learned times' z (``network.learned_z_drives: all``): every
+    stop-to-stop drive is one, where drives re-planned en route are a few per vehicle and
+    hour. None without a next stop."""
+    if not queue:
+        return None
+    to = queue[0].position
+    with network.expected_times():
+        mean = network.travel_time(start, to, t)
+    z = network.z
+    sd = (network.travel_time(start, to, t) - mean) / z if z > 0 else 0.0
+    return (queue[0].request_id, queue[0].kind), t, t + mean, sd

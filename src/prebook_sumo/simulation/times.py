@@ -51,6 +51,11 @@ class TimesUpdater(Protocol):
     @property
     def learns_legs(self) -> bool: ...
 
+    @property
+    def learns_departures(self) -> bool:
+        """Whether the drive planned when a vehicle pulls out of a stop is a leg too."""
+        ...
+
     def leg(self, plan_time: float, planned: float, arrival: float, sd: float = 0.0) -> None: ...
 
     def kpis(self) -> dict[str, Any]: ...
@@ -84,6 +89,10 @@ class FactorTimes:
 
     @property
     def learns_legs(self) -> bool:
+        return False
+
+    @property
+    def learns_departures(self) -> bool:
         return False
 
     def leg(self, plan_time: float, planned: float, arrival: float, sd: float = 0.0) -> None:
@@ -137,6 +146,11 @@ class LiveTimes:
         """Drives planned on live times teach the correction (not the pre-booking plan)."""
         return self.corrector is not None and self.updates > 0
 
+    @property
+    def learns_departures(self) -> bool:
+        """The correction keeps learning from drives re-planned en route only."""
+        return False
+
     def leg(self, plan_time: float, planned: float, arrival: float, sd: float = 0.0) -> None:
         if self.corrector is not None:
             self.corrector.add(plan_time, planned, arrival)
@@ -179,6 +193,12 @@ class LearnedTimesUpdater:
     A warm start's saved errors join that window (``learned_warm_start_z: saved``) or only
     give the starting z until the run has its own (``own``: z then follows this run's
     traffic, not the earlier run's).
+
+    Which drives are errors (``learned_z_drives``): a drive re-planned en route whose next
+    stop stayed the same until it got there is rare (a few dozen an hour of 200 vehicles, so
+    z was a noisy quantile of a heavy tail); with ``all`` every stop-to-stop drive also
+    counts, planned at the moment the vehicle pulls out of its stop (see
+    :func:`prebook_sumo.simulation.service.departure_leg`): about ten times as many.
     """
 
     def __init__(self, cfg: Config, network: SumoNetwork) -> None:
@@ -188,6 +208,8 @@ class LearnedTimesUpdater:
         self.quantile = cfg.network.learned_quantile
         self.z = NormalDist().inv_cdf(self.quantile)
         self.calibrate_z = cfg.network.learned_calibrate_quantile
+        self.z_drives = cfg.network.learned_z_drives
+        self.legs_seen = 0  # standardized errors added since the start (window or not)
         self.prior_factors = network.factors
         self.tracker = TraversalTracker(network.index)
         self.model = LearnedTimes(
@@ -246,15 +268,23 @@ class LearnedTimesUpdater:
         """Drives planned on learned times teach the width of the quantile."""
         return self.updates > 0
 
+    @property
+    def learns_departures(self) -> bool:
+        """With ``learned_z_drives: all``, so do the drives planned at departure from a stop."""
+        return self.updates > 0 and self.z_drives == "all"
+
     def leg(self, plan_time: float, planned: float, arrival: float, sd: float = 0.0) -> None:
         if sd > MIN_LEG_SD and arrival >= plan_time:
             self.residuals.append((arrival - planned) / sd)
+            self.legs_seen += 1
 
     def kpis(self) -> dict[str, Any]:
         return {
             "learned_travel_times": {
                 "z_normal": NormalDist().inv_cdf(self.quantile),
                 "quantile_legs": len(self.residuals),
+                "z_drives": self.z_drives,
+                "z_legs_seen": self.legs_seen,
                 "updates": self.updates,
                 "drives": self.model.drives,
                 "interval_s": self.interval,
