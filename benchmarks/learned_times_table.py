@@ -5,7 +5,9 @@ Columns: customers served of those requested (and in percent of ``--reference``,
 same fleet's served count on the no-signal net), promises kept (all / pre-booked /
 on-demand, and how many broken), the ETA error (median / |abs| median / |abs| p90,
 relative to the planned drive), z of the quantile at the end and at its updates
-(``learned_travel_times.z_at_updates``, when the run wrote them), the warm start's drives,
+(``learned_travel_times.z_at_updates``, when the run wrote them), the standardized errors
+that set it over the run (``z_legs_seen`` and ``network.learned_z_drives``; older runs: those
+in the window of 500), the warm start's drives,
 the wall time and the audit outcome (``prebook-sumo audit`` of the folder).
 
     python benchmarks/learned_times_table.py output/t16/I output/t16/J --reference 660
@@ -22,6 +24,13 @@ from prebook_sumo.results.audit import audit_run
 
 def _pct(x: float | None) -> str:
     return "-" if x is None else f"{100 * x:.1f}%"
+
+
+def _z_errors(learned: dict) -> str:
+    """Errors that set z over the run; runs before ``z_legs_seen``: those in its window."""
+    if "z_legs_seen" in learned:
+        return f"{learned['z_legs_seen']} ({learned['z_drives']})"
+    return f"{learned['quantile_legs']} (window)" if "quantile_legs" in learned else "-"
 
 
 def row(folder: Path, reference: int) -> str:
@@ -41,6 +50,7 @@ def row(folder: Path, reference: int) -> str:
         f"{100 * e['relative_median']:+.1f}% / {_pct(e['relative_abs_median'])} / "
         f"{100 * e['relative_abs_p90']:.0f}%",
         ("-" if z is None else f"{z:.2f}") + (f" ({z_path})" if z_path else ""),
+        _z_errors(learned),
         str(learned.get("warm_start_drives", "-")),
         f"{k['wall_seconds']['total']:.0f}",
         "passed" if audit_run(folder).ok else "FAILED",
@@ -55,9 +65,10 @@ def main() -> None:
     args = ap.parse_args()
     print(
         "| run | served | promises kept all / pre-booked / on-demand | ETA error median / \\|abs\\| "
-        "median / \\|abs\\| p90 | z at the end (at updates) | warm-start drives | wall s | audit |"
+        "median / \\|abs\\| p90 | z at the end (at updates) | z errors (drives) | warm-start drives "
+        "| wall s | audit |"
     )
-    print("|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|")
     for folder in args.folders:
         print(row(folder, args.reference))
 
