@@ -157,7 +157,9 @@ def _solve_split(
         # part two found nothing in the time left (HiGHS takes no start with a min_may row):
         # part one's plan is feasible in ``model`` and serves the most, so it beats the
         # previous plans, which would turn away every new request of the batch
-        log.warning("assignment ILP: the cheapest plan for %d served not found in time; keeping part one's", k_most)
+        log.warning(
+            "assignment ILP: the cheapest plan for %d served not found in time; keeping part one's", k_most
+        )
         return AssignmentSolution(
             first.chosen, model.cost(first.chosen), False, "split:first-only", time.perf_counter() - t0
         )
