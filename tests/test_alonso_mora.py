@@ -324,12 +324,17 @@ def test_infeasible_current_plan_is_replaced_or_kept_as_fallback():
 
 
 def test_problem_validation():
-    """A request planned on two vehicles is a caller error."""
+    """A request planned on two vehicles, or without its TripSpec, is a caller error."""
     trip = trip_at("a", NOW, pos(1000, 0), pos(2000, 0))
     v1, v2 = VehicleState("v1", pos(0, 0), NOW), VehicleState("v2", pos(0, 0), NOW)
     problem = OnlineProblem(NOW, (v1, v2), {"v1": stops_for(trip), "v2": stops_for(trip)}, (), {"a": trip})
     with pytest.raises(ValueError, match="both"):
         AlonsoMoraAssigner()(problem, ORACLE, PARAMS)
+    # a plan naming a request whose TripSpec is missing (trips holds the rest of the day)
+    day = {f"r{k}": trip_at(f"r{k}", NOW + k, pos(1000, 0), pos(2000, 0)) for k in range(50)}
+    lost = OnlineProblem(NOW, (v1, v2), {"v1": stops_for(trip), "v2": ()}, (), day)
+    with pytest.raises(ValueError, match=r"v1: requests \['a'\] have no TripSpec"):
+        AlonsoMoraAssigner()(lost, ORACLE, PARAMS)
 
 
 def test_backends_agree_on_assignment_ilps():

@@ -211,7 +211,8 @@ class BaselineRun:
                     waiting.add(appear[cursor][1])
                     cursor += 1
                 waiting = {rid for rid in waiting if self.ledger.status(rid) is RequestStatus.PENDING}
-                if waiting - assigned_at.keys():
+                # (not `waiting - assigned_at.keys()`: that copies every assignment of the day, per step)
+                if any(rid not in assigned_at for rid in waiting):
                     for pid in session.assigned_customers():
                         assigned_at.setdefault(pid, t)
                 if book.enforce_deadlines(session, deadlines, t):

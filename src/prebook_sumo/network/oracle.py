@@ -324,7 +324,7 @@ class SumoNetwork:
 
     def warm(self, sources: Iterable[int]) -> None:
         """Compute (and cache) the rows of the given source edge indices in one go."""
-        todo = np.array(sorted(set(sources) - self._rows.keys()), dtype=np.int64)
+        todo = np.array(sorted({s for s in sources if s not in self._rows}), dtype=np.int64)
         for chunk in np.array_split(todo, max(1, math.ceil(len(todo) / 512))):
             if len(chunk):
                 self._compute_rows(chunk)

@@ -95,7 +95,8 @@ def _sort_out(problem: OnlineProblem) -> _Batch:
         onboard = {ob.request_id for ob in v.onboard}
         pinned = problem.pinned.get(v.id, frozenset())
         named = {s.request_id for s in plan} | onboard | pinned
-        missing = named - trips.keys()
+        # (not `named - trips.keys()`: that copies all of trips, i.e. the whole day, per vehicle)
+        missing = {r for r in named if r not in trips}
         if missing:
             raise ValueError(f"vehicle {v.id}: requests {sorted(missing)} have no TripSpec in problem.trips")
         picked = {s.request_id for s in plan if s.kind is StopKind.PICKUP}
@@ -203,9 +204,9 @@ class AlonsoMoraAssigner:
     ) -> tuple[AssignmentModel, tuple[Schedule, ...]]:
         """The ILP of a batch and each column's schedule (public for benchmarks)."""
         cfg = self.config
+        batch = _sort_out(problem)  # first: it also checks the problem
         legs = _batch_legs(problem, oracle) if cfg.kernel == "compiled" else None
         oracle = MemoOracle(oracle)
-        batch = _sort_out(problem)
         cand = _candidates(problem, batch, oracle, cfg.candidate_vehicles, legs)
         now = problem.time
         settled = [
