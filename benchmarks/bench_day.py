@@ -26,6 +26,7 @@ import time
 from pathlib import Path
 
 from prebook_sumo.config import load_config
+from prebook_sumo.errors import PrebookSumoError
 from prebook_sumo.planning.recording import BatchRecorder
 from prebook_sumo.simulation.loop import CoSimulation
 
@@ -107,4 +108,8 @@ def report(cfg: object, sim: CoSimulation, kpis: dict, setup: float, total: floa
 
 
 if __name__ == "__main__":
-    main()
+    try:
+        main()
+    except PrebookSumoError as exc:  # bad config, net or demand: one line, exit code 2
+        print(f"error: {exc}", file=sys.stderr)
+        sys.exit(2)
