@@ -63,6 +63,7 @@ class VehiclePlan:
     states: list[VehicleState]  # states[k]: the vehicle after its first k stops
     loads: list[int]  # loads[k]: passengers on board after the first k stops
     _suffix_objective: dict[int, float] = field(default_factory=dict)
+    starts: list[float] = field(default_factory=list)  # service start of each stop
 
     @classmethod
     def build(
@@ -94,7 +95,9 @@ class VehiclePlan:
                 )
             )
             loads.append(len(onboard))
-        return cls(vehicle, stops, ev.objective, [t.arrival for t in ev.timings], states, loads)
+        arrivals = [t.arrival for t in ev.timings]
+        starts = [t.service_start for t in ev.timings]
+        return cls(vehicle, stops, ev.objective, arrivals, states, loads, starts=starts)
 
     def expected_position(self, t: float) -> Position:
         """Where the vehicle is expected at ``t``: its last stop arrived at by ``t``."""

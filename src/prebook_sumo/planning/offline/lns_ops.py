@@ -30,7 +30,8 @@ from dataclasses import dataclass, field
 
 from prebook_sumo.model import RequestId, ServiceParams, StopKind, TripSpec
 from prebook_sumo.network.oracle import NetworkOracle
-from prebook_sumo.planning.offline.insertion import VehiclePlan, fast_best_insertion
+from prebook_sumo.planning.offline.insertion import VehiclePlan
+from prebook_sumo.planning.offline.local_insert import local_best_insertion
 from prebook_sumo.planning.schedule import Insertion, evaluate
 
 SPACE_WINDOW = 1800.0
@@ -105,7 +106,7 @@ class PlanState:
         self.plans[i] = plan
 
     def best_insertion(self, i: int, trip: TripSpec, ctx: Context) -> Insertion | None:
-        """:func:`fast_best_insertion` of ``trip`` into vehicle ``i``'s current plan, memoised
+        """:func:`local_best_insertion` of ``trip`` into vehicle ``i``'s current plan, memoised
         per plan object (plans are never changed in place, only replaced)."""
         plan = self.plans[i]
         recent = self._insertions.setdefault(i, [])
@@ -114,7 +115,7 @@ class PlanState:
             memo = {}
             recent[:] = [(plan, memo), *recent[:1]]
         if trip.id not in memo:
-            memo[trip.id] = fast_best_insertion(plan, trip, ctx.trips, ctx.oracle, ctx.params)
+            memo[trip.id] = local_best_insertion(plan, trip, ctx.trips, ctx.oracle, ctx.params)
         return memo[trip.id]
 
     def rollback(self) -> None:

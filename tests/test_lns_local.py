@@ -1,0 +1,137 @@
+"""The local insertion check of the LNS gives the reference's verdicts and objective
+changes: every candidate (i, j) it yields is feasible with the same objective change as a
+full :func:`evaluate`, every candidate it leaves out is infeasible, and its best insertion
+is :func:`fast_best_insertion`'s."""
+
+from __future__ import annotations
+
+import random
+from dataclasses import replace
+
+import pytest
+
+from prebook_sumo.config import InsertionConfig
+from prebook_sumo.model import EndConstraint, Position, RequestKind, StopKind, VehicleState
+from prebook_sumo.planning.offline.insertion import InsertionPlanner, VehiclePlan, fast_best_insertion
+from prebook_sumo.planning.offline.local_insert import PlanSums, candidates, local_best_insertion
+from prebook_sumo.planning.schedule import evaluate, make_trip, stops_for
+from test_offline import ORACLE
+
+from fakes import PARAMS, PlaneOracle, random_request, random_vehicle
+
+
+class HourlyPlane(PlaneOracle):
+    """Plane travel times scaled by a factor that jumps every 10 minutes (up and down):
+    not FIFO, so a later departure can arrive earlier, as with hourly factors."""
+
+    FACTORS = (1.0, 1.7, 0.6, 1.3, 0.8, 2.0)
+
+    def travel_time(self, a: Position, b: Position, t: float = 0.0) -> float:
+        return self.distance(a, b) / self.speed * self.FACTORS[int(t // 600) % len(self.FACTORS)]
+
+
+ORACLES = {"plane": ORACLE, "hourly": HourlyPlane(speed=10.0)}
+
+
+def _plans(seed: int, oracle, n_requests: int, n_vehicles: int):
+    """Whole-day plans of I on a random instance, some cut mid-schedule (passengers on
+    board) and some with an end constraint; plus requests none of them serves."""
+    rng = random.Random(seed)
+    reqs = [
+        random_request(rng, f"r{k:03d}", round(rng.uniform(0, 7200)), kind=RequestKind.PREBOOKED)
+        for k in range(n_requests)
+    ]
+    trips = {r.id: make_trip(r, oracle, PARAMS) for r in reqs}
+    vehicles = [random_vehicle(rng, f"v{k}", 0.0) for k in range(n_vehicles)]
+    for k, v in enumerate(vehicles):
+        if k % 2:
+            end = random_vehicle(rng, "end", 0.0).position
+            vehicles[k] = replace(v, end_constraint=EndConstraint(end, rng.uniform(7200, 9000)))
+    planned = list(trips.values())[: n_requests * 3 // 4]
+    result = InsertionPlanner(InsertionConfig(n_insert_max_v=n_vehicles))(planned, vehicles, oracle, PARAMS)
+    plans = []
+    for v in vehicles:
+        plan = VehiclePlan.build(v, result.schedules[v.id], trips, oracle, PARAMS)
+        plans.append(plan)
+        if len(plan.stops) > 4:
+            k = rng.randrange(1, len(plan.stops) - 1)
+            plans.append(VehiclePlan.build(plan.states[k], plan.stops[k:], trips, oracle, PARAMS))
+    others = [t for t in trips.values() if t.id not in result.accepted]
+    return plans, trips, others
+
+
+def _reference(plan, trip, trips, oracle):
+    """Every (i, j) by full evaluation: objective change of the feasible ones."""
+    pickup, dropoff = stops_for(trip)
+    out = {}
+    n = len(plan.stops)
+    for i in range(n + 1):
+        for j in range(i, n + 1):
+            cand = (*plan.stops[:i], pickup, *plan.stops[i:j], dropoff, *plan.stops[j:])
+            ev = evaluate(plan.vehicle, cand, trips, oracle, PARAMS)
+            if ev.feasible:
+                out[i, j] = ev.objective - plan.objective
+    return out
+
+
+@pytest.mark.parametrize("oracle", ORACLES, ids=ORACLES.keys())
+@pytest.mark.parametrize("seed", range(6))
+def test_candidates_match_full_evaluation(oracle, seed):
+    """Same feasible (i, j) and the same objective change as evaluate, on every candidate."""
+    net = ORACLES[oracle]
+    plans, trips, others = _plans(seed, net, n_requests=48, n_vehicles=3)
+    checked = feasible = 0
+    for plan in plans:
+        for trip in others[:12]:
+            ref = _reference(plan, trip, trips, net)
+            got = {(i, j): cost for cost, i, j in candidates(plan, trip, trips, net, PARAMS)}
+            assert set(got) == set(ref), (plan.vehicle.id, trip.id)
+            for key, cost in got.items():
+                assert cost == pytest.approx(ref[key], abs=1e-6)
+            checked += 1
+            feasible += bool(ref)
+    assert checked and feasible  # the instances do exercise feasible insertions
+
+
+@pytest.mark.parametrize("oracle", ORACLES, ids=ORACLES.keys())
+@pytest.mark.parametrize("seed", range(10))
+def test_best_insertion_is_the_reference(oracle, seed):
+    """local_best_insertion returns fast_best_insertion's schedule and delta (or None)."""
+    net = ORACLES[oracle]
+    plans, trips, others = _plans(100 + seed, net, n_requests=80, n_vehicles=4)
+    for plan in plans:
+        for trip in others:
+            fast = fast_best_insertion(plan, trip, trips, net, PARAMS)
+            local = local_best_insertion(plan, trip, trips, net, PARAMS)
+            assert (fast is None) == (local is None), (plan.vehicle.id, trip.id)
+            if fast is not None:
+                assert local.schedule == fast.schedule
+                assert local.delta == fast.delta
+                assert local.evaluation.feasible
+
+
+def test_plan_sums_add_up_to_the_objective():
+    """The running sums of a plan give evaluate's objective."""
+    for oracle in ORACLES.values():
+        plans, trips, _ = _plans(7, oracle, n_requests=40, n_vehicles=3)
+        for plan in plans:
+            sums = PlanSums.of(plan, trips, oracle)
+            served = sum(s.kind is StopKind.DROPOFF for s in plan.stops)
+            total = (
+                PARAMS.c_dis_per_m * (sums.distance[-1] + sums.end_distance)
+                + PARAMS.c_vot_per_s * sums.lateness[-1]
+                - PARAMS.penalty * served
+            )
+            assert total == pytest.approx(plan.objective, abs=1e-6)
+
+
+def test_an_empty_plan_takes_the_direct_trip():
+    """One candidate into an empty plan: (0, 0), whose cost is the direct trip's."""
+    rng = random.Random(1)
+    v = VehicleState("v", random_vehicle(rng, "v", 0.0).position, 0.0)
+    r = random_request(rng, "r", 600.0, kind=RequestKind.PREBOOKED)
+    trips = {"r": make_trip(r, ORACLE, PARAMS)}
+    plan = VehiclePlan.build(v, (), trips, ORACLE, PARAMS)
+    (cost, i, j), *rest = list(candidates(plan, trips["r"], trips, ORACLE, PARAMS))
+    assert (i, j, rest) == (0, 0, [])
+    assert cost == pytest.approx(local_best_insertion(plan, trips["r"], trips, ORACLE, PARAMS).delta)
