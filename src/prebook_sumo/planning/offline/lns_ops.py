@@ -25,6 +25,7 @@ from __future__ import annotations
 import bisect
 import heapq
 import random
+from array import array
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 
@@ -82,6 +83,12 @@ class PlanState:
     _insertions: dict[int, list[tuple[VehiclePlan, dict[RequestId, Insertion | None]]]] = field(
         default_factory=dict
     )
+    # every vehicle whose plan was replaced (set_plan, rollback), in order; and per request
+    # the travel time from each vehicle's expected position to its origin, with the length
+    # of that log when they were right: a request's nearest vehicles are then re-timed
+    # only for the vehicles changed since (each round changes a few of hundreds)
+    _changed: list[int] = field(default_factory=list)
+    _near: dict[RequestId, tuple[int, array[float]]] = field(default_factory=dict)
 
     @classmethod
     def build(cls, plans: list[VehiclePlan]) -> PlanState:
@@ -104,6 +111,7 @@ class PlanState:
             self.where[r] = i
         self.objective += plan.objective - self.plans[i].objective
         self.plans[i] = plan
+        self._changed.append(i)
 
     def best_insertion(self, i: int, trip: TripSpec, ctx: Context) -> Insertion | None:
         """:func:`local_best_insertion` of ``trip`` into vehicle ``i``'s current plan, memoised
@@ -118,9 +126,25 @@ class PlanState:
             memo[trip.id] = local_best_insertion(plan, trip, ctx.trips, ctx.oracle, ctx.params)
         return memo[trip.id]
 
+    def nearest(self, trip: TripSpec, ctx: Context, n: int) -> list[int]:
+        """The ``n`` vehicles closest to ``trip``'s origin by expected position at its
+        earliest pick-up, ties by index (see :func:`nearest_vehicles`)."""
+        origin, t_e = trip.request.origin, trip.earliest_pickup
+        tt, plans = ctx.oracle.travel_time, self.plans
+        cached = self._near.get(trip.id)
+        if cached is None or len(self._changed) - cached[0] > len(plans):
+            times = array("d", (tt(p.expected_position(t_e), origin, t_e) for p in plans))
+        else:
+            seen, times = cached
+            for i in set(self._changed[seen:]):
+                times[i] = tt(plans[i].expected_position(t_e), origin, t_e)
+        self._near[trip.id] = (len(self._changed), times)
+        return heapq.nsmallest(n, range(len(plans)), key=times.__getitem__)  # stable: ties by index
+
     def rollback(self) -> None:
         for i, plan in self._undo.items():
             self.plans[i] = plan
+            self._changed.append(i)
         for r, was in self._undo_where.items():
             if was is None:
                 self.where.pop(r, None)
@@ -273,13 +297,8 @@ def rejected_to_retry(
 
 def nearest_vehicles(state: PlanState, ctx: Context, trip: TripSpec, n: int) -> list[int]:
     """The ``n`` vehicles closest to the origin by expected position at its earliest
-    pick-up (the rule of Insertion, I)."""
-    origin, t_e = trip.request.origin, trip.earliest_pickup
-    tt = ctx.oracle.travel_time
-    plans = state.plans
-    return heapq.nsmallest(
-        n, range(len(plans)), key=lambda i: (tt(plans[i].expected_position(t_e), origin, t_e), i)
-    )
+    pick-up (the rule of Insertion, I), ties by index; memoised by :meth:`PlanState.nearest`."""
+    return state.nearest(trip, ctx, n)
 
 
 def regret_insert(state: PlanState, ctx: Context, pool: Sequence[RequestId], k: int, n_vehicles: int) -> int:

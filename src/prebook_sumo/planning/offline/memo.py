@@ -31,11 +31,11 @@ class MemoOracle:
         net = self._net
         if net is None:
             return self.oracle.travel_time(a, b, t)
-        if a == b:
-            return 0.0
         key = (a, b)
         free = self._free.get(key)
         if free is None:
+            if a == b:  # not memoised: compared only on a miss (a dataclass ``==`` is slow)
+                return 0.0
             free = self._free[key] = net.free_flow_time(a, b)
         return free * net.factors.at(t) + net.leg_overhead
 
