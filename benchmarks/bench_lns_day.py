@@ -100,26 +100,43 @@ def main(argv: list[str] | None = None) -> None:
     for name in (n.strip() for n in args.planners.split(",")):
         if name in ("I", "FBO"):
             r = start_plan(name)
-            write({"planner": "I(25)" if name == "I" else "FBO(20,2)", "served": len(r.accepted),
-                   "objective_eur": round(r.objective, 3), "planning_s": round(r.runtime, 1)})
+            write(
+                {
+                    "planner": "I(25)" if name == "I" else "FBO(20,2)",
+                    "served": len(r.accepted),
+                    "objective_eur": round(r.objective, 3),
+                    "planning_s": round(r.runtime, 1),
+                }
+            )
         elif name == "LNS":
             names = ("I", "FBO") if args.lns_start == "best" else (args.lns_start,)
             starts = {n: start_plan(n) for n in names}
             first = min(names, key=lambda n: (-len(starts[n].accepted), starts[n].objective))
-            config = LnsConfig(time_limit=args.lns_time_limit, max_iterations=args.lns_iterations,
-                               seed=args.lns_seed)
+            config = LnsConfig(
+                time_limit=args.lns_time_limit, max_iterations=args.lns_iterations, seed=args.lns_seed
+            )
             planner = LnsPlanner(config, Replay(starts[first], first))
             c0 = time.process_time()
             result = planner(trips, vehicles, oracle, params)
             cpu = time.process_time() - c0
             st = planner.last_stats
-            write({"planner": f"LNS from {first}", "served": len(result.accepted),
-                   "objective_eur": round(result.objective, 3),
-                   "planning_s": round(starts[first].runtime + result.runtime, 1), "start": first,
-                   "start_served": st.start_served, "start_objective_eur": round(st.start_objective, 3),
-                   "start_s": round(starts[first].runtime, 1), "search_s": round(st.search_seconds, 1),
-                   "search_cpu_s": round(cpu, 1), "rounds": st.iterations,
-                   "improvements": st.improvements, "lns_seed": args.lns_seed})
+            write(
+                {
+                    "planner": f"LNS from {first}",
+                    "served": len(result.accepted),
+                    "objective_eur": round(result.objective, 3),
+                    "planning_s": round(starts[first].runtime + result.runtime, 1),
+                    "start": first,
+                    "start_served": st.start_served,
+                    "start_objective_eur": round(st.start_objective, 3),
+                    "start_s": round(starts[first].runtime, 1),
+                    "search_s": round(st.search_seconds, 1),
+                    "search_cpu_s": round(cpu, 1),
+                    "rounds": st.iterations,
+                    "improvements": st.improvements,
+                    "lns_seed": args.lns_seed,
+                }
+            )
         else:
             ap.exit(2, f"error: unknown planner {name!r}; choose from I, FBO, LNS\n")
 

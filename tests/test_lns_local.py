@@ -13,7 +13,7 @@ import pytest
 from prebook_sumo.config import InsertionConfig
 from prebook_sumo.model import EndConstraint, Position, RequestKind, StopKind, VehicleState
 from prebook_sumo.planning.offline.insertion import InsertionPlanner, VehiclePlan, fast_best_insertion
-from prebook_sumo.planning.offline.local_insert import PlanSums, candidates, local_best_insertion
+from prebook_sumo.planning.offline.local_insert import candidates, local_best_insertion
 from prebook_sumo.planning.schedule import evaluate, make_trip, stops_for
 from test_offline import ORACLE
 
@@ -115,7 +115,7 @@ def test_plan_sums_add_up_to_the_objective():
     for oracle in ORACLES.values():
         plans, trips, _ = _plans(7, oracle, n_requests=40, n_vehicles=3)
         for plan in plans:
-            sums = PlanSums.of(plan, trips, oracle)
+            sums = plan.sums(trips, oracle)
             served = sum(s.kind is StopKind.DROPOFF for s in plan.stops)
             total = (
                 PARAMS.c_dis_per_m * (sums.distance[-1] + sums.end_distance)

@@ -52,6 +52,20 @@ from prebook_sumo.planning.offline.common import PlanningBug, audit, check_input
 from prebook_sumo.planning.schedule import TIME_EPS, Insertion, Schedule, evaluate, stops_for
 
 
+@dataclass(frozen=True, slots=True)
+class PlanSums:
+    """A plan's running sums for the local insertion check of the large-neighbourhood
+    search (:mod:`~prebook_sumo.planning.offline.local_insert`): ``distance[k]`` and
+    ``lateness[k]`` (drop-off time - earliest pick-up, over the drop-offs) after the first
+    ``k`` stops, and ``end_distance``, the drive from the last stop to the end constraint
+    (0 without one). An insertion's objective change is then the change of the part of
+    the schedule it touches."""
+
+    distance: tuple[float, ...]
+    lateness: tuple[float, ...]
+    end_distance: float
+
+
 @dataclass
 class VehiclePlan:
     """A vehicle's current schedule with the state after each prefix (a cache)."""
@@ -64,6 +78,7 @@ class VehiclePlan:
     loads: list[int]  # loads[k]: passengers on board after the first k stops
     _suffix_objective: dict[int, float] = field(default_factory=dict)
     starts: list[float] = field(default_factory=list)  # service start of each stop
+    _sums: PlanSums | None = None
 
     @classmethod
     def build(
@@ -74,9 +89,26 @@ class VehiclePlan:
         oracle: NetworkOracle,
         params: ServiceParams,
     ) -> VehiclePlan:
+        plan = cls.build_if_feasible(vehicle, stops, trips, oracle, params)
+        if plan is None:
+            ev = evaluate(vehicle, stops, trips, oracle, params)
+            raise PlanningBug(f"vehicle {vehicle.id}: schedule became infeasible ({ev.reason})")
+        return plan
+
+    @classmethod
+    def build_if_feasible(
+        cls,
+        vehicle: VehicleState,
+        stops: Schedule,
+        trips: Mapping[RequestId, TripSpec],
+        oracle: NetworkOracle,
+        params: ServiceParams,
+    ) -> VehiclePlan | None:
+        """:meth:`build`, or ``None`` where ``evaluate`` finds the schedule infeasible (one
+        evaluation where checking first would take two)."""
         ev = evaluate(vehicle, stops, trips, oracle, params, with_timings=True)
         if not ev.feasible:
-            raise PlanningBug(f"vehicle {vehicle.id}: schedule became infeasible ({ev.reason})")
+            return None
         onboard = {ob.request_id: ob.pickup_time for ob in vehicle.onboard}
         states = [vehicle]
         loads = [len(onboard)]
@@ -111,6 +143,23 @@ class VehiclePlan:
             ev = evaluate(self.states[k], self.stops[k:], trips, oracle, params)
             self._suffix_objective[k] = ev.objective
         return self._suffix_objective[k]
+
+    def sums(self, trips: Mapping[RequestId, TripSpec], oracle: NetworkOracle) -> PlanSums:
+        """The plan's :class:`PlanSums` (computed once: plans are replaced, never changed)."""
+        if self._sums is None:
+            dist, late = [0.0], [0.0]
+            pos, d, lateness = self.vehicle.position, 0.0, 0.0
+            for stop, start in zip(self.stops, self.starts, strict=True):
+                d += oracle.distance(pos, stop.position)
+                if stop.kind is StopKind.DROPOFF:
+                    lateness += start - trips[stop.request_id].earliest_pickup
+                dist.append(d)
+                late.append(lateness)
+                pos = stop.position
+            end = self.vehicle.end_constraint
+            end_d = oracle.distance(pos, end.position) if end is not None else 0.0
+            self._sums = PlanSums(tuple(dist), tuple(late), end_d)
+        return self._sums
 
 
 def fast_best_insertion(

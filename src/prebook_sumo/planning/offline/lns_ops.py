@@ -15,9 +15,13 @@ insertion (I) or FBO's window by window view missed:
   and time (frees the vehicles that could take it; the repair retries it).
 
 Every move goes through :class:`~prebook_sumo.planning.offline.insertion.VehiclePlan` and
-:func:`~prebook_sumo.planning.offline.insertion.fast_best_insertion`, i.e. through
-:func:`~prebook_sumo.planning.schedule.evaluate`: a schedule is only ever replaced by one
-that ``evaluate`` found feasible, so no round can make the plan infeasible.
+:func:`~prebook_sumo.planning.offline.local_insert.local_best_insertion`, i.e. through
+:func:`~prebook_sumo.planning.schedule.evaluate`: the local check only picks the insertion,
+which ``evaluate`` re-checks on the whole schedule, and a schedule is only ever replaced by
+one that ``evaluate`` found feasible, so no round can make the plan infeasible. A round's
+cost depends on the part of the schedules it changes: the local check stops where the
+times agree with the plan again, and a request's nearest vehicles are re-timed only for the
+vehicles changed since it was last asked (:meth:`PlanState.nearest`).
 """
 
 from __future__ import annotations
@@ -33,7 +37,7 @@ from prebook_sumo.model import RequestId, ServiceParams, StopKind, TripSpec
 from prebook_sumo.network.oracle import NetworkOracle
 from prebook_sumo.planning.offline.insertion import VehiclePlan
 from prebook_sumo.planning.offline.local_insert import local_best_insertion
-from prebook_sumo.planning.schedule import Insertion, evaluate
+from prebook_sumo.planning.schedule import Insertion
 
 SPACE_WINDOW = 1800.0
 """Space-related removal looks at requests at most this far apart in earliest pick-up [s]:
@@ -267,10 +271,10 @@ def remove(state: PlanState, ctx: Context, requests: Sequence[RequestId]) -> lis
     for i, gone in sorted(by_vehicle.items()):
         plan = state.plans[i]
         stops = tuple(s for s in plan.stops if s.request_id not in gone)
-        ev = evaluate(plan.vehicle, stops, ctx.trips, ctx.oracle, ctx.params)
-        if not ev.feasible:
+        shorter = VehiclePlan.build_if_feasible(plan.vehicle, stops, ctx.trips, ctx.oracle, ctx.params)
+        if shorter is None:
             continue
-        state.set_plan(i, VehiclePlan.build(plan.vehicle, stops, ctx.trips, ctx.oracle, ctx.params))
+        state.set_plan(i, shorter)
         removed += [r for r in requests if r in gone]
     return removed
 

@@ -17,7 +17,8 @@ for its earliest pick-up time, and from then on the new schedule is the old one.
   the vehicle leaves a stop at exactly (bit for bit) the time of the plan, with every
   passenger on board picked up at exactly the plan's time. Then the rest of the schedule
   has the plan's times, hence its feasibility (the plan is feasible) and its objective
-  terms, which the plan's running sums (:class:`PlanSums`) give without a walk.
+  terms, which the plan's running sums
+  (:class:`~prebook_sumo.planning.offline.insertion.PlanSums`) give without a walk.
 
 Neither needs the triangle inequality or FIFO travel times (a leg's time may depend on
 its departure hour); both assume only non-negative leg times, as the old bounds did. The
@@ -37,43 +38,8 @@ from dataclasses import dataclass
 from prebook_sumo.model import Position, RequestId, ServiceParams, StopKind, TripSpec
 from prebook_sumo.network.oracle import NetworkOracle
 from prebook_sumo.planning.offline.common import PlanningBug
-from prebook_sumo.planning.offline.insertion import VehiclePlan
+from prebook_sumo.planning.offline.insertion import PlanSums, VehiclePlan
 from prebook_sumo.planning.schedule import TIME_EPS, Insertion, Schedule, evaluate, stops_for
-
-
-@dataclass(frozen=True, slots=True)
-class PlanSums:
-    """A plan's running sums: ``distance[k]`` / ``lateness[k]`` after its first ``k`` stops
-    (lateness: drop-off time - earliest pick-up, summed over drop-offs) and
-    ``end_distance``, the drive from the last stop to the end constraint (0 without one)."""
-
-    distance: tuple[float, ...]
-    lateness: tuple[float, ...]
-    end_distance: float
-
-    @classmethod
-    def of(cls, plan: VehiclePlan, trips: Mapping[RequestId, TripSpec], oracle: NetworkOracle) -> PlanSums:
-        dist, late = [0.0], [0.0]
-        pos = plan.vehicle.position
-        d = lateness = 0.0
-        for stop, start in zip(plan.stops, plan.starts, strict=True):
-            d += oracle.distance(pos, stop.position)
-            if stop.kind is StopKind.DROPOFF:
-                lateness += start - trips[stop.request_id].earliest_pickup
-            dist.append(d)
-            late.append(lateness)
-            pos = stop.position
-        end = plan.vehicle.end_constraint
-        end_d = oracle.distance(pos, end.position) if end is not None else 0.0
-        return cls(tuple(dist), tuple(late), end_d)
-
-
-def plan_sums(plan: VehiclePlan, trips: Mapping[RequestId, TripSpec], oracle: NetworkOracle) -> PlanSums:
-    """:class:`PlanSums` of ``plan``, kept on the plan (plans are replaced, never changed)."""
-    sums = plan.__dict__.get("_sums")
-    if sums is None:
-        sums = plan.__dict__["_sums"] = PlanSums.of(plan, trips, oracle)
-    return sums
 
 
 @dataclass(frozen=True, slots=True)
@@ -124,7 +90,7 @@ def candidates(
     module docstring); every candidate left out is infeasible."""
     stops, states, loads = plan.stops, plan.states, plan.loads
     n = len(stops)
-    sums = plan_sums(plan, trips, oracle)
+    sums = plan.sums(trips, oracle)
     tt, dist = oracle.travel_time, oracle.distance
     boarding, cap_between = params.boarding_time, params.capacity - 1
     c_dis, c_vot = params.c_dis_per_m, params.c_vot_per_s
