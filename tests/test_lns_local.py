@@ -11,13 +11,13 @@ from dataclasses import replace
 import pytest
 
 from prebook_sumo.config import InsertionConfig
-from prebook_sumo.model import EndConstraint, Position, RequestKind, StopKind, VehicleState
+from prebook_sumo.model import EndConstraint, Position, Request, RequestKind, StopKind, TripSpec, VehicleState
 from prebook_sumo.planning.offline.insertion import InsertionPlanner, VehiclePlan, fast_best_insertion
 from prebook_sumo.planning.offline.local_insert import candidates, local_best_insertion
 from prebook_sumo.planning.schedule import evaluate, make_trip, stops_for
 from test_offline import ORACLE
 
-from fakes import PARAMS, PlaneOracle, random_request, random_vehicle
+from fakes import PARAMS, PlaneOracle, pos, random_request, random_vehicle
 
 
 class HourlyPlane(PlaneOracle):
@@ -62,13 +62,17 @@ def _plans(seed: int, oracle, n_requests: int, n_vehicles: int):
 
 def _reference(plan, trip, trips, oracle):
     """Every (i, j) by full evaluation: objective change of the feasible ones."""
+    return _reference_with(plan, trip, trips, oracle, PARAMS)
+
+
+def _reference_with(plan, trip, trips, oracle, params):
     pickup, dropoff = stops_for(trip)
     out = {}
     n = len(plan.stops)
     for i in range(n + 1):
         for j in range(i, n + 1):
             cand = (*plan.stops[:i], pickup, *plan.stops[i:j], dropoff, *plan.stops[j:])
-            ev = evaluate(plan.vehicle, cand, trips, oracle, PARAMS)
+            ev = evaluate(plan.vehicle, cand, trips, oracle, params)
             if ev.feasible:
                 out[i, j] = ev.objective - plan.objective
     return out
@@ -135,3 +139,122 @@ def test_an_empty_plan_takes_the_direct_trip():
     (cost, i, j), *rest = list(candidates(plan, trips["r"], trips, ORACLE, PARAMS))
     assert (i, j, rest) == (0, 0, [])
     assert cost == pytest.approx(local_best_insertion(plan, trips["r"], trips, ORACLE, PARAMS).delta)
+
+
+class TableOracle(PlaneOracle):
+    """Plane distances; travel times from a table (no triangle inequality), 100 s else."""
+
+    def __init__(self, times: dict[tuple[str, str], float]) -> None:
+        super().__init__()
+        self.times = times
+
+    def travel_time(self, a: Position, b: Position, t: float = 0.0) -> float:
+        return 0.0 if a == b else self.times.get((a.edge, b.edge), 100.0)
+
+
+def test_a_passenger_picked_up_earlier_is_checked_after_the_times_agree():
+    """A shortcut (no triangle inequality) picks X up 30 s earlier; the times agree with
+    the plan again at Y's pick-up (waited for), but X now rides too long: infeasible."""
+    S, P, A, Q, B, C, D = (pos(100 * k, 0) for k in range(7))
+    net = TableOracle(
+        {
+            (S.edge, A.edge): 50.0, (A.edge, B.edge): 10.0, (B.edge, C.edge): 40.0,
+            (C.edge, D.edge): 10.0, (S.edge, P.edge): 5.0, (P.edge, A.edge): 5.0,
+            (A.edge, Q.edge): 5.0, (Q.edge, B.edge): 5.0,
+        }
+    )  # fmt: skip
+    params = replace(PARAMS, boarding_time=10.0)
+
+    def trip(rid, t_e, o, d, max_ride):
+        r = Request(rid, RequestKind.PREBOOKED, 0.0, t_e, o, d)
+        return TripSpec(r, 1.0, 1.0, t_e + 360.0, max_ride)
+
+    trips = {
+        "X": trip("X", 0.0, A, C, 100.0),
+        "Y": trip("Y", 100.0, B, D, 500.0),
+        "N": trip("N", 0.0, P, Q, 500.0),
+    }
+    (xp, xd), (yp, yd) = stops_for(trips["X"]), stops_for(trips["Y"])
+    plan = VehiclePlan.build(VehicleState("v", S, 0.0), (xp, yp, xd, yd), trips, net, params)
+    assert plan.starts == [50.0, 100.0, 150.0, 170.0]  # X rides exactly 100 s, its limit
+    ref = _reference_with(plan, trips["N"], trips, net, params)
+    got = {(i, j): cost for cost, i, j in candidates(plan, trips["N"], trips, net, params)}
+    assert (0, 1) not in ref  # X picked up at 20 s, dropped off at 150 s
+    assert set(got) == set(ref)
+    for key, cost in got.items():
+        assert cost == pytest.approx(ref[key], abs=1e-6)
+
+
+def _slow_nearest(self, trip, ctx, n):
+    """The uncached rule: every vehicle re-timed at every call."""
+    o, t_e = trip.request.origin, trip.earliest_pickup
+    key = [(ctx.oracle.travel_time(p.expected_position(t_e), o, t_e), i) for i, p in enumerate(self.plans)]
+    return [i for _, i in sorted(key)[:n]]
+
+
+@pytest.mark.parametrize("oracle", ORACLES, ids=ORACLES.keys())
+@pytest.mark.parametrize("seed", range(3))
+def test_lns_with_the_fast_paths_is_the_lns_with_the_reference(oracle, seed, monkeypatch):
+    """The same rounds, plan and objective as with fast_best_insertion and uncached
+    nearest vehicles (the slow reference), for a fixed seed and number of rounds."""
+    from prebook_sumo.config import LnsConfig
+    from prebook_sumo.planning.offline import lns_ops
+    from prebook_sumo.planning.offline.lns import LnsPlanner
+
+    net = ORACLES[oracle]
+    rng = random.Random(seed)
+    reqs = [
+        random_request(rng, f"r{k:03d}", round(rng.uniform(0, 5400)), kind=RequestKind.PREBOOKED)
+        for k in range(90)
+    ]
+    trips = [make_trip(r, net, PARAMS) for r in reqs]
+    vehicles = [random_vehicle(rng, f"v{k}", 0.0) for k in range(8)]
+
+    def plan():
+        config = LnsConfig(time_limit=3600.0, max_iterations=120, seed=seed, candidate_vehicles=3)
+        planner = LnsPlanner(config, InsertionPlanner(InsertionConfig(n_insert_max_v=2)))
+        return planner(trips, vehicles, net, PARAMS), planner.last_stats
+
+    fast, fast_stats = plan()
+    monkeypatch.setattr(lns_ops, "local_best_insertion", fast_best_insertion)
+    monkeypatch.setattr(lns_ops.PlanState, "nearest", _slow_nearest)
+    slow, slow_stats = plan()
+    assert fast.schedules == slow.schedules
+    assert fast.objective == slow.objective
+    assert (fast_stats.accepted_rounds, fast_stats.improvements) == (
+        slow_stats.accepted_rounds,
+        slow_stats.improvements,
+    )
+    assert fast_stats.improvements > 0  # the search did change the plan
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_cached_nearest_vehicles_follow_changes_and_rollbacks(seed):
+    """After any sequence of plan changes and rollbacks the cached nearest vehicles are
+    the uncached rule's."""
+    from prebook_sumo.planning.offline.lns_ops import Context, PlanState
+
+    net = ORACLES["hourly"]
+    plans, trips, _ = _plans(200 + seed, net, n_requests=60, n_vehicles=6)
+    plans = plans[:6]
+    ctx = Context.build(trips, net, PARAMS)
+    state = PlanState.build(list(plans))
+    rng = random.Random(seed)
+    asked = list(trips.values())
+    for _ in range(60):
+        state.begin()
+        for _ in range(rng.randint(1, 3)):  # take a random request out of a random vehicle
+            i = rng.randrange(len(state.plans))
+            picks = [s.request_id for s in state.plans[i].stops if s.kind is StopKind.PICKUP]
+            if picks:
+                gone = rng.choice(picks)
+                stops = tuple(s for s in state.plans[i].stops if s.request_id != gone)
+                new = VehiclePlan.build_if_feasible(state.plans[i].vehicle, stops, trips, net, PARAMS)
+                if new is not None:
+                    state.set_plan(i, new)
+            for trip in rng.sample(asked, 5):
+                assert state.nearest(trip, ctx, 3) == _slow_nearest(state, trip, ctx, 3)
+        if rng.random() < 0.6:
+            state.rollback()
+        for trip in rng.sample(asked, 5):
+            assert state.nearest(trip, ctx, 3) == _slow_nearest(state, trip, ctx, 3)
