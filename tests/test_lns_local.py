@@ -236,7 +236,7 @@ def test_cached_nearest_vehicles_follow_changes_and_rollbacks(seed):
 
     net = ORACLES["hourly"]
     plans, trips, _ = _plans(200 + seed, net, n_requests=60, n_vehicles=6)
-    plans = plans[:6]
+    plans = [p for p in plans if p.vehicle.time == 0.0]  # whole days only (no request twice)
     ctx = Context.build(trips, net, PARAMS)
     state = PlanState.build(list(plans))
     rng = random.Random(seed)
