@@ -41,6 +41,10 @@ COLUMNS = [
 ]
 
 
+MARGIN = 15.0
+"""Seconds of ``--planning-limit`` kept for building the search's plans and the audit."""
+
+
 class Replay:
     """A start planner that hands back a stored plan (so the search's cost is measured
     alone and two code versions search from the same plan)."""
@@ -63,6 +67,12 @@ def main(argv: list[str] | None = None) -> None:
     ap.add_argument("--planners", default="I,FBO,LNS", help="comma list of I, FBO, LNS")
     ap.add_argument("--lns-start", choices=("best", "I", "FBO"), default="best")
     ap.add_argument("--lns-time-limit", type=float, default=300.0)
+    ap.add_argument(
+        "--planning-limit",
+        type=float,
+        help="LNS: total planning budget [s]; the search gets it less the start plan's runtime "
+        f"and {MARGIN:g} s for the search's set-up and the final audit (overrides --lns-time-limit)",
+    )
     ap.add_argument("--lns-iterations", type=int, default=1_000_000)
     ap.add_argument("--lns-seed", type=int, default=0)
     ap.add_argument("--cache", type=Path, default=Path("output/lns_day"), help="start-plan pickles")
@@ -112,9 +122,10 @@ def main(argv: list[str] | None = None) -> None:
             names = ("I", "FBO") if args.lns_start == "best" else (args.lns_start,)
             starts = {n: start_plan(n) for n in names}
             first = min(names, key=lambda n: (-len(starts[n].accepted), starts[n].objective))
-            config = LnsConfig(
-                time_limit=args.lns_time_limit, max_iterations=args.lns_iterations, seed=args.lns_seed
-            )
+            limit = args.lns_time_limit
+            if args.planning_limit is not None:
+                limit = max(0.0, args.planning_limit - starts[first].runtime - MARGIN)
+            config = LnsConfig(time_limit=limit, max_iterations=args.lns_iterations, seed=args.lns_seed)
             planner = LnsPlanner(config, Replay(starts[first], first))
             c0 = time.process_time()
             result = planner(trips, vehicles, oracle, params)
