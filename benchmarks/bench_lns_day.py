@@ -11,8 +11,9 @@ regime's day at 75 % pre-booked with the N90 fleet:
 
 Whole-day start plans take minutes, so each start plan (I(25), FBO) is pickled into
 ``--cache`` under the instance's name and reused: ``LNS`` starts from the better of the two
-(more accepted, then lower objective; either is computed if missing), and its planning time
-is reported as the start plan's own runtime plus the search's. ``--lns-iterations`` with a
+(more accepted, then lower objective; either is computed if missing) among those that leave
+time for a search within ``--planning-limit``, and its planning time is reported as the
+start plan's own runtime plus the search's. ``--lns-iterations`` with a
 large ``--lns-time-limit`` makes a run reproducible: the round-cost comparison of two code
 versions runs the same rounds on the same start plan and must accept the same requests.
 CPU seconds (``time.process_time``) are printed beside the wall seconds.
@@ -121,7 +122,12 @@ def main(argv: list[str] | None = None) -> None:
         elif name == "LNS":
             names = ("I", "FBO") if args.lns_start == "best" else (args.lns_start,)
             starts = {n: start_plan(n) for n in names}
-            first = min(names, key=lambda n: (-len(starts[n].accepted), starts[n].objective))
+            fit = [
+                n
+                for n in names
+                if args.planning_limit is None or starts[n].runtime + MARGIN < args.planning_limit
+            ]
+            first = min(fit or names, key=lambda n: (-len(starts[n].accepted), starts[n].objective))
             limit = args.lns_time_limit
             if args.planning_limit is not None:
                 limit = max(0.0, args.planning_limit - starts[first].runtime - MARGIN)
