@@ -15,9 +15,13 @@ insertion (I) or FBO's window by window view missed:
   and time (frees the vehicles that could take it; the repair retries it).
 
 Every move goes through :class:`~prebook_sumo.planning.offline.insertion.VehiclePlan` and
-:func:`~prebook_sumo.planning.offline.insertion.fast_best_insertion`, i.e. through
-:func:`~prebook_sumo.planning.schedule.evaluate`: a schedule is only ever replaced by one
-that ``evaluate`` found feasible, so no round can make the plan infeasible.
+:func:`~prebook_sumo.planning.offline.local_insert.local_best_insertion`, i.e. through
+:func:`~prebook_sumo.planning.schedule.evaluate`: the local check only picks the insertion,
+which ``evaluate`` re-checks on the whole schedule, and a schedule is only ever replaced by
+one that ``evaluate`` found feasible, so no round can make the plan infeasible. A round's
+cost depends on the part of the schedules it changes: the local check stops where the
+times agree with the plan again, and a request's nearest vehicles are re-timed only for the
+vehicles changed since it was last asked (:meth:`PlanState.nearest`).
 """
 
 from __future__ import annotations
@@ -25,13 +29,15 @@ from __future__ import annotations
 import bisect
 import heapq
 import random
+from array import array
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 
 from prebook_sumo.model import RequestId, ServiceParams, StopKind, TripSpec
 from prebook_sumo.network.oracle import NetworkOracle
-from prebook_sumo.planning.offline.insertion import VehiclePlan, fast_best_insertion
-from prebook_sumo.planning.schedule import Insertion, evaluate
+from prebook_sumo.planning.offline.insertion import VehiclePlan
+from prebook_sumo.planning.offline.local_insert import local_best_insertion
+from prebook_sumo.planning.schedule import Insertion
 
 SPACE_WINDOW = 1800.0
 """Space-related removal looks at requests at most this far apart in earliest pick-up [s]:
@@ -81,6 +87,12 @@ class PlanState:
     _insertions: dict[int, list[tuple[VehiclePlan, dict[RequestId, Insertion | None]]]] = field(
         default_factory=dict
     )
+    # every vehicle whose plan was replaced (set_plan, rollback), in order; and per request
+    # the travel time from each vehicle's expected position to its origin, with the length
+    # of that log when they were right: a request's nearest vehicles are then re-timed
+    # only for the vehicles changed since (each round changes a few of hundreds)
+    _changed: list[int] = field(default_factory=list)
+    _near: dict[RequestId, tuple[int, array[float]]] = field(default_factory=dict)
 
     @classmethod
     def build(cls, plans: list[VehiclePlan]) -> PlanState:
@@ -103,9 +115,10 @@ class PlanState:
             self.where[r] = i
         self.objective += plan.objective - self.plans[i].objective
         self.plans[i] = plan
+        self._changed.append(i)
 
     def best_insertion(self, i: int, trip: TripSpec, ctx: Context) -> Insertion | None:
-        """:func:`fast_best_insertion` of ``trip`` into vehicle ``i``'s current plan, memoised
+        """:func:`local_best_insertion` of ``trip`` into vehicle ``i``'s current plan, memoised
         per plan object (plans are never changed in place, only replaced)."""
         plan = self.plans[i]
         recent = self._insertions.setdefault(i, [])
@@ -114,12 +127,28 @@ class PlanState:
             memo = {}
             recent[:] = [(plan, memo), *recent[:1]]
         if trip.id not in memo:
-            memo[trip.id] = fast_best_insertion(plan, trip, ctx.trips, ctx.oracle, ctx.params)
+            memo[trip.id] = local_best_insertion(plan, trip, ctx.trips, ctx.oracle, ctx.params)
         return memo[trip.id]
+
+    def nearest(self, trip: TripSpec, ctx: Context, n: int) -> list[int]:
+        """The ``n`` vehicles closest to ``trip``'s origin by expected position at its
+        earliest pick-up, ties by index (see :func:`nearest_vehicles`)."""
+        origin, t_e = trip.request.origin, trip.earliest_pickup
+        tt, plans = ctx.oracle.travel_time, self.plans
+        cached = self._near.get(trip.id)
+        if cached is None or len(self._changed) - cached[0] > len(plans):
+            times = array("d", (tt(p.expected_position(t_e), origin, t_e) for p in plans))
+        else:
+            seen, times = cached
+            for i in set(self._changed[seen:]):
+                times[i] = tt(plans[i].expected_position(t_e), origin, t_e)
+        self._near[trip.id] = (len(self._changed), times)
+        return heapq.nsmallest(n, range(len(plans)), key=times.__getitem__)  # stable: ties by index
 
     def rollback(self) -> None:
         for i, plan in self._undo.items():
             self.plans[i] = plan
+            self._changed.append(i)
         for r, was in self._undo_where.items():
             if was is None:
                 self.where.pop(r, None)
@@ -242,10 +271,10 @@ def remove(state: PlanState, ctx: Context, requests: Sequence[RequestId]) -> lis
     for i, gone in sorted(by_vehicle.items()):
         plan = state.plans[i]
         stops = tuple(s for s in plan.stops if s.request_id not in gone)
-        ev = evaluate(plan.vehicle, stops, ctx.trips, ctx.oracle, ctx.params)
-        if not ev.feasible:
+        shorter = VehiclePlan.build_if_feasible(plan.vehicle, stops, ctx.trips, ctx.oracle, ctx.params)
+        if shorter is None:
             continue
-        state.set_plan(i, VehiclePlan.build(plan.vehicle, stops, ctx.trips, ctx.oracle, ctx.params))
+        state.set_plan(i, shorter)
         removed += [r for r in requests if r in gone]
     return removed
 
@@ -272,13 +301,8 @@ def rejected_to_retry(
 
 def nearest_vehicles(state: PlanState, ctx: Context, trip: TripSpec, n: int) -> list[int]:
     """The ``n`` vehicles closest to the origin by expected position at its earliest
-    pick-up (the rule of Insertion, I)."""
-    origin, t_e = trip.request.origin, trip.earliest_pickup
-    tt = ctx.oracle.travel_time
-    plans = state.plans
-    return heapq.nsmallest(
-        n, range(len(plans)), key=lambda i: (tt(plans[i].expected_position(t_e), origin, t_e), i)
-    )
+    pick-up (the rule of Insertion, I), ties by index; memoised by :meth:`PlanState.nearest`."""
+    return state.nearest(trip, ctx, n)
 
 
 def regret_insert(state: PlanState, ctx: Context, pool: Sequence[RequestId], k: int, n_vehicles: int) -> int:
