@@ -82,8 +82,9 @@ class NetworkConfig:
     )
     learned_calibrate_quantile: bool = _f(
         True,
-        "travel_times=learned: once 50 drives planned on learned times are done, z of the quantile "
-        "is the learned_quantile of their standardized errors (false: the normal distribution's z)",
+        "travel_times=learned: z of the quantile follows the learned_quantile of the fleet's "
+        "standardized errors on drives planned on learned times (see learned_z_prior_errors, "
+        "learned_z_update; false: z stays at learned_initial_z or the normal distribution's z)",
     )
     learned_min_drives: int = _f(
         2000,
@@ -121,6 +122,30 @@ class NetworkConfig:
         "all = also every stop-to-stop drive, planned (mean and sd of the leg) when the vehicle "
         "pulls out of a stop, against its realized arrival: ~10x as many, z within minutes of "
         "the first learned times, and a warm start needs no saved errors",
+    )
+    learned_z_update: Literal["batch", "oracle"] = _f(
+        "batch",
+        "travel_times=learned: when z is recalibrated from the fleet's errors. batch = at every "
+        "operator batch once learned times are in use (z only scales the spread added to a leg's "
+        "mean: no rows are recomputed, so this costs nothing); oracle = only with the edge times "
+        "every live_interval (a cold start then planned ~10 min on the starting z while the errors "
+        "that widen it were already in)",
+    )
+    learned_initial_z: float | None = _f(
+        None,
+        "travel_times=learned: z of the quantile until the fleet's own errors calibrate it; none = "
+        "the normal distribution's z of learned_quantile (1.28 for 0.9; the Manhattan morning peak "
+        "with signals calibrates to ~1.9-2.2). A warm start with learned_warm_start_z own and >= 50 "
+        "saved errors starts at their z instead",
+        **_range(0, 6),
+    )
+    learned_z_prior_errors: int = _f(
+        0,
+        "travel_times=learned: 0 = z stays at its starting z until 50 drives planned on learned times "
+        "are done, then is the learned_quantile of their standardized errors; k > 0 = from the first "
+        "error on, that quantile shrunk towards the starting z as if k errors had sat there (weight "
+        "k / (n + k) of n errors in the 500-error window)",
+        **_range(0, 10_000),
     )
     live_interval: float = _f(
         300.0,

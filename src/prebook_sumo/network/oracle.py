@@ -243,6 +243,15 @@ class SumoNetwork:
         data = np.maximum(self._arc_fixed + extra, 0.0) + self.edge_time[self._arc_dst]
         self._g_time = sp.csr_matrix((data, (self._arc_src, self._arc_dst)), shape=(n, n))
 
+    def set_quantile_z(self, z: float) -> None:
+        """Plan from now on with ``z`` standard deviations of the learned spread on top of
+        each leg's mean, the edge times unchanged. Cheap: the shortest-path rows are of the
+        means (and their variances along those paths), z only scales the spread added when
+        a time is asked for, so nothing is recomputed."""
+        if not math.isfinite(z) or z < 0:
+            raise NetworkError(f"quantile z: expected a finite value >= 0, got {z}")
+        self.z = float(z)
+
     @contextlib.contextmanager
     def expected_times(self) -> Iterator[None]:
         """Within this block, times are expected (mean) times even if planners see a

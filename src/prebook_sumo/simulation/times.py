@@ -17,6 +17,7 @@ from __future__ import annotations
 import time
 from collections import deque
 from collections.abc import Collection, Iterable
+from dataclasses import replace
 from pathlib import Path
 from statistics import NormalDist
 from typing import Any, Protocol
@@ -35,6 +36,7 @@ from prebook_sumo.network.learned_times import (
     save_learned,
 )
 from prebook_sumo.network.live_times import EdgeTimeSmoother, EtaCorrector
+from prebook_sumo.network.quantile_z import QUANTILE_MIN_LEGS, QUANTILE_WINDOW, ZRule, calibrated_z
 from prebook_sumo.network.oracle import SumoNetwork
 from prebook_sumo.sumo import SumoSession
 
@@ -173,10 +175,7 @@ class LiveTimes:
         return None
 
 
-QUANTILE_WINDOW = 500  # the fleet's last drives that set the width of the quantile
-QUANTILE_MIN_LEGS = 50  # before: the normal distribution's z
 MIN_LEG_SD = 1.0  # s: drives with less spread (all on free roads) say nothing about it
-MIN_Z, MAX_Z = 0.0, 6.0
 
 
 class LearnedTimesUpdater:
@@ -184,15 +183,20 @@ class LearnedTimesUpdater:
     in the oracle every ``live_interval`` once ``learned_min_drives`` drives are known
     (until then the hourly factors, as for the pre-booking plan).
 
-    The planners see mean + z sd of each leg. z starts as the normal distribution's for
-    ``learned_quantile``; once the fleet has completed ``QUANTILE_MIN_LEGS`` drives planned
-    on learned times, z is (with ``learned_calibrate_quantile``) the ``learned_quantile`` of
-    their standardized errors
-    ((realized - planned) / sd): the quantile then holds for the fleet's real drives even
-    where edge times are not independent or not normal (signals in a green wave).
-    A warm start's saved errors join that window (``learned_warm_start_z: saved``) or only
-    give the starting z until the run has its own (``own``: z then follows this run's
-    traffic, not the earlier run's).
+    The planners see mean + z sd of each leg. z starts at ``learned_initial_z`` (none: the
+    normal distribution's z of ``learned_quantile``) and, with ``learned_calibrate_quantile``,
+    follows the ``learned_quantile`` of the fleet's standardized errors ((realized - planned)
+    / sd) by the rule of :mod:`prebook_sumo.network.quantile_z`: the quantile then holds for
+    the fleet's real drives even where edge times are not independent or not normal (signals
+    in a green wave). A warm start's saved errors join that window
+    (``learned_warm_start_z: saved``) or only give the starting z until the run has its own
+    (``own``: z then follows this run's traffic, not the earlier run's).
+
+    When z changes (``learned_z_update``): ``batch`` = at every operator batch once learned
+    times are in use, ``oracle`` = only with the edge times every ``live_interval``. z only
+    scales the spread the oracle adds to a leg's mean when asked (no shortest-path rows
+    depend on it), so a z-only update costs nothing; at 300-s updates a cold start planned
+    ~10 min on the normal z while the errors that would have widened it were already in.
 
     Which drives are errors (``learned_z_drives``): a drive re-planned en route whose next
     stop stayed the same until it got there is rare (a few dozen an hour of 200 vehicles, so
@@ -206,9 +210,15 @@ class LearnedTimesUpdater:
         self.interval = cfg.network.live_interval
         self.min_drives = cfg.network.learned_min_drives
         self.quantile = cfg.network.learned_quantile
-        self.z = NormalDist().inv_cdf(self.quantile)
-        self.calibrate_z = cfg.network.learned_calibrate_quantile
+        self.rule = ZRule.of(
+            self.quantile, cfg.network.learned_initial_z, cfg.network.learned_z_prior_errors,
+            cfg.network.learned_calibrate_quantile,
+        )  # fmt: skip
+        self.z = self.rule.start
+        self.z_every_batch = cfg.network.learned_z_update == "batch"
         self.z_drives = cfg.network.learned_z_drives
+        self.z_calibrated_at: float | None = None  # when z first came from the fleet's errors
+        self.z_batch_changes = 0  # z-only updates between the oracle updates
         self.legs_seen = 0  # standardized errors added since the start (window or not)
         self.prior_factors = network.factors
         self.tracker = TraversalTracker(network.index)
@@ -233,8 +243,10 @@ class LearnedTimesUpdater:
             self.warm_drives = self.model.drives
             if cfg.network.learned_warm_start_z == "own":
                 self.carried = saved[-QUANTILE_WINDOW:]
-                if self.calibrate_z and len(self.carried) >= QUANTILE_MIN_LEGS:
-                    self.z = calibrated_z(self.carried, self.quantile)
+                if self.rule.calibrate and len(self.carried) >= QUANTILE_MIN_LEGS:
+                    # the saved errors' z is this run's start (and the prior it shrinks to)
+                    self.rule = replace(self.rule, start=calibrated_z(self.carried, self.quantile))
+                    self.z = self.rule.start
             else:
                 self.residuals.extend(saved)
 
@@ -253,10 +265,14 @@ class LearnedTimesUpdater:
         if self.next_update is None:
             self.next_update = t
         if t < self.next_update or self.model.drives < self.min_drives:
+            if self.z_every_batch and self.updates > 0:
+                self._recalibrate(t)
+                if self.network.z != self.z:
+                    self.network.set_quantile_z(self.z)
+                    self.z_batch_changes += 1
             return
         est = self.model.estimate(t, self.prior_factors.at(t))
-        if self.calibrate_z and len(self.residuals) >= QUANTILE_MIN_LEGS:
-            self.z = calibrated_z(self.residuals, self.quantile)
+        self._recalibrate(t)
         self.network.set_learned_edge_times(est.mean, est.var, est.turn_extra, self.z, est.wait)
         self.z_history.append([t, round(self.z, 4)])
         self.classes = est.classes
@@ -278,10 +294,21 @@ class LearnedTimesUpdater:
             self.residuals.append((arrival - planned) / sd)
             self.legs_seen += 1
 
+    def _recalibrate(self, t: float) -> None:
+        """z of the errors in the window now (the starting z until the rule calibrates)."""
+        self.z = self.rule.z(self.residuals)
+        if self.z_calibrated_at is None and self.rule.calibrated(self.residuals):
+            self.z_calibrated_at = t
+
     def kpis(self) -> dict[str, Any]:
         return {
             "learned_travel_times": {
                 "z_normal": NormalDist().inv_cdf(self.quantile),
+                "z_start": self.rule.start,
+                "z_prior_errors": self.rule.prior_errors,
+                "z_update": "batch" if self.z_every_batch else "oracle",
+                "z_calibrated_at_s": self.z_calibrated_at,
+                "z_batch_changes": self.z_batch_changes,
                 "quantile_legs": len(self.residuals),
                 "z_drives": self.z_drives,
                 "z_legs_seen": self.legs_seen,
@@ -300,12 +327,6 @@ class LearnedTimesUpdater:
     def save(self, output_dir: Path) -> None:
         errors = [*self.carried, *self.residuals][-QUANTILE_WINDOW:]
         save_learned(output_dir / LEARNED_FILE, self.model, self.fingerprint, errors)
-
-
-def calibrated_z(errors: Collection[float], quantile: float) -> float:
-    """The ``quantile`` of the fleet's standardized errors: the z at which mean + z sd
-    covers that share of its real drives (clipped to [MIN_Z, MAX_Z])."""
-    return min(MAX_Z, max(MIN_Z, float(np.quantile(np.fromiter(errors, float), quantile))))
 
 
 def times_updater(cfg: Config, network: SumoNetwork, calibration: SpeedCalibration | None) -> TimesUpdater:
