@@ -8,7 +8,10 @@ relative to the planned drive), z of the quantile at the end and at its updates
 (``learned_travel_times.z_at_updates``, when the run wrote them), the standardized errors
 that set it over the run (``z_legs_seen`` and ``network.learned_z_drives``; older runs: those
 in the window of 500), the warm start's drives,
-the wall time and the audit outcome (``prebook-sumo audit`` of the folder).
+the wall time and the audit outcome (``prebook-sumo audit`` of the folder). With
+``--broken``, a line per run after the table: the broken promises by the minute after the
+start at which the request was answered (``p``: pre-booked, answered by the plan at the
+start) and when z was first calibrated (``z_calibrated_at_s``, runs that wrote it).
 
     python benchmarks/learned_times_table.py output/t16/I output/t16/J --reference 660
 """
@@ -18,6 +21,9 @@ from __future__ import annotations
 import argparse
 import json
 from pathlib import Path
+
+import pandas as pd
+import yaml
 
 from prebook_sumo.results.audit import audit_run
 
@@ -58,10 +64,26 @@ def row(folder: Path, reference: int) -> str:
     return "| " + " | ".join(cells) + " |"
 
 
+def broken(folder: Path) -> str:
+    """The run's broken promises by answer minute after its start, and z's first calibration."""
+    k = json.loads((folder / "kpis.json").read_text())
+    t0 = float(yaml.safe_load((folder / "config.resolved.yaml").read_text())["simulation"]["start"])
+    ids = {f.subject for f in audit_run(folder).findings if f.check.name in ("LATE_PICKUP", "DETOUR_OVER")}
+    req = pd.read_csv(folder / "requests.csv").set_index("id")
+    cells = []
+    for rid in sorted(ids, key=lambda r: float(req.at[r, "answer_time"])):
+        minute = int((float(req.at[rid, "answer_time"]) - t0) // 60)
+        cells.append(f"{minute}p" if req.at[rid, "kind"] == "prebooked" else str(minute))
+    cal = k.get("learned_travel_times", {}).get("z_calibrated_at_s")
+    when = "-" if cal is None else f"{int((cal - t0) // 60)} min"
+    return f"{folder.name}: {len(ids)} broken, by answer minute: {' '.join(cells)}; z calibrated at {when}"
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("folders", nargs="+", type=Path)
     ap.add_argument("--reference", type=int, default=660, help="served on the no-signal net")
+    ap.add_argument("--broken", action="store_true", help="list the broken promises by answer minute")
     args = ap.parse_args()
     print(
         "| run | served | promises kept all / pre-booked / on-demand | ETA error median / \\|abs\\| "
@@ -71,6 +93,10 @@ def main() -> None:
     print("|---|---|---|---|---|---|---|---|---|")
     for folder in args.folders:
         print(row(folder, args.reference))
+    if args.broken:
+        print()
+        for folder in args.folders:
+            print(broken(folder))
 
 
 if __name__ == "__main__":

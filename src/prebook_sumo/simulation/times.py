@@ -36,8 +36,8 @@ from prebook_sumo.network.learned_times import (
     save_learned,
 )
 from prebook_sumo.network.live_times import EdgeTimeSmoother, EtaCorrector
-from prebook_sumo.network.quantile_z import QUANTILE_MIN_LEGS, QUANTILE_WINDOW, ZRule, calibrated_z
 from prebook_sumo.network.oracle import SumoNetwork
+from prebook_sumo.network.quantile_z import QUANTILE_MIN_LEGS, QUANTILE_WINDOW, ZRule, calibrated_z
 from prebook_sumo.sumo import SumoSession
 
 
