@@ -112,7 +112,12 @@ def test_a_prior_gives_z_from_the_first_errors() -> None:
     """With learned_z_prior_errors the oracle's z moves from the starting z with the first
     errors (fewer than the 50 that calibrate z without a prior)."""
     net = SumoNetwork(DEMO_NET, leg_overhead=0.0)
-    upd = _updater(net, "network.learned_initial_z=2.0", "network.learned_z_prior_errors=25")
+    upd = _updater(
+        net,
+        "network.learned_initial_z=2.0",
+        "network.learned_z_prior_errors=25",
+        "network.learned_z_update=batch",
+    )
     upd.batch(0.0, None)  # type: ignore[arg-type]
     for _ in range(25):
         upd.leg(10.0, 100.0, 100.0, 10.0)  # on time: error 0

@@ -124,12 +124,12 @@ class NetworkConfig:
         "the first learned times, and a warm start needs no saved errors",
     )
     learned_z_update: Literal["batch", "oracle"] = _f(
-        "batch",
+        "oracle",
         "travel_times=learned: when z is recalibrated from the fleet's errors. batch = at every "
         "operator batch once learned times are in use (z only scales the spread added to a leg's "
         "mean: no rows are recomputed, so this costs nothing); oracle = only with the edge times "
-        "every live_interval (a cold start then planned ~10 min on the starting z while the errors "
-        "that widen it were already in)",
+        "every live_interval (the default: batch changed neither the broken promises nor the served "
+        "count of the Manhattan morning peak measurably, benchmarks/results/learned_warm_start.md)",
     )
     learned_initial_z: float | None = _f(
         None,
