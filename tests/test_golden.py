@@ -28,6 +28,14 @@ numba's generic CPU target), while the first copy came from, and passed CI on, e
 machines. Both are days the same code makes; which one depends on the machine, for a reason
 not found yet (issue 13's note). A run must equal one of them byte for byte, tables and KPIs
 of the same copy; a third day fails.
+
+A third day was seen on loaded machines (a load of 6-9 on 2 cores): FBO's first window
+(2,409 bundles, 82,730 edges) needs minutes of CPU to prove its optimum, and its 900 s
+wall-clock limit then gave it ~150 s of CPU, so HiGHS returned its best plan so far (one
+request fewer in that window) and the day went another way. The case's FBO limit is now
+3,600 s, and the test first checks that no solver stopped at its limit
+(``wall_seconds.suboptimal_batches`` and ``suboptimal_offline_windows`` in ``kpis.json``), so
+a machine too slow for the case says so instead of showing a third day.
 """
 
 from __future__ import annotations
@@ -48,10 +56,13 @@ GOLDEN = ROOT / "tests" / "golden"
 CASES = {
     "demo": [],
     # solver limits far above what the solvers need: the decisions must not depend on the
-    # machine's speed (with the default 10 s / 30 s limits a loaded machine cut solves short)
+    # machine's speed (with the default 10 s / 30 s limits a loaded machine cut solves short).
+    # FBO's first window needs minutes of CPU to prove its optimum (~380 s on a quiet
+    # machine); at a load of 6-9 a 900 s wall-clock limit gave it ~150 s and cut it, which
+    # was the "third day" seen on loaded machines. 3,600 s holds at a sixth of a core.
     "demo_pb25": [
         "demand.prebooking_share=0.25",
-        "operator.fbo.time_limit=900",
+        "operator.fbo.time_limit=3600",
         "operator.alonso_mora.time_limit=900",
     ],
 }
@@ -85,5 +96,11 @@ def test_demo_outputs_equal_golden_copy(tmp_path: Path, case: str):
     a case in ``ALTERNATES``, as one of its copies)."""
     cfg = load_config(DEMO_CONFIG, ["output.progress=false", *CASES[case]])
     run(cfg, tmp_path / case, progress=False)
+    wall = json.loads((tmp_path / case / "kpis.json").read_text())["wall_seconds"]
+    cut = wall["suboptimal_batches"], wall["suboptimal_offline_windows"]
+    assert cut == (0, 0), (
+        f"a solver stopped at its wall-clock time limit ({cut[0]} online batches, {cut[1]} FBO "
+        "windows): the machine was too slow or too loaded for this case to be deterministic"
+    )
     diffs = {name: _equals_copy(tmp_path / case, GOLDEN / name) for name in (case, *ALTERNATES.get(case, ()))}
     assert any(not bad for bad in diffs.values()), f"differs from every golden copy: {diffs}"

@@ -464,3 +464,23 @@ def test_study_on_a_scenario_config_resumes_from_its_table(tmp_path):
 
     again = run_study(instances=no_more_runs, **kw)
     pd.testing.assert_frame_equal(again[first.columns], first, check_dtype=False)
+
+
+@pytest.mark.parametrize("solver", ["highs", "cpsat"])
+def test_windows_cut_by_the_time_limit_are_counted(solver, caplog):
+    """A window whose solver stops at its wall-clock limit keeps a feasible plan, but the plan
+    then depends on the machine's speed: the result counts such windows (for kpis.json) and
+    each is logged; windows that prove their optimum count nothing."""
+    trips, vehicles = random_instance(3, n_requests=40, n_vehicles=4, horizon=3600.0)
+    enough = FboPlanner(FboConfig(n_batch_c=2, n_batch_max_s=8, time_limit=60.0, solver=solver))
+    result = enough(trips, vehicles, ORACLE, PARAMS)
+    assert all(s.status == "OPTIMAL" for s in enough.last_stats)
+    assert result.windows_at_limit == 0
+    cut = FboPlanner(FboConfig(n_batch_c=2, n_batch_max_s=8, time_limit=1e-9, solver=solver))
+    with caplog.at_level("WARNING", logger="prebook_sumo.planning.offline.fbo"):
+        result = cut(trips, vehicles, ORACLE, PARAMS)
+    check_result(result, trips, vehicles)  # the greedy or best-so-far plan is still feasible
+    n_cut = sum(s.status != "OPTIMAL" for s in cut.last_stats)
+    assert n_cut > 0
+    assert result.windows_at_limit == n_cut
+    assert sum("stopped at its" in r.getMessage() for r in caplog.records) == n_cut

@@ -73,6 +73,9 @@ class OfflineResult:
     rejected: frozenset[RequestId]
     objective: float
     runtime: float
+    # solves of the plan (FBO windows) that stopped at their wall-clock time limit before
+    # proving their optimum: the plan then depends on how fast the machine was at the time
+    windows_at_limit: int = 0
 
 
 class PrebookingPlanner(Protocol):

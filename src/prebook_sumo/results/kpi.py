@@ -75,6 +75,7 @@ class RunInfo:
     teleports: int = 0
     repositionings: int = 0
     suboptimal_batches: int = 0
+    suboptimal_offline_windows: int = 0
     push_errors: int = 0
     interrupted: bool = False
     step_length: float = 1.0
@@ -292,6 +293,7 @@ def _wall_seconds(info: RunInfo) -> WallSeconds:
         per_simulated_hour=_finite(info.wall_seconds / hours) if hours > 0 else None,
         operator_batches=info.batches,
         suboptimal_batches=info.suboptimal_batches,
+        suboptimal_offline_windows=info.suboptimal_offline_windows,
     )
 
 

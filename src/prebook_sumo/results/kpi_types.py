@@ -130,6 +130,8 @@ class WallSeconds:
     operator_batches: int
     # batches whose solver stopped at its time limit: their result can depend on load
     suboptimal_batches: int
+    # the same for the solves of the plan made before the day (FBO windows)
+    suboptimal_offline_windows: int = 0
 
 
 @dataclass(frozen=True)

@@ -173,6 +173,7 @@ class RunStats:
     suboptimal_batches: int
     push_errors: int
     interrupted: bool
+    suboptimal_offline_windows: int = 0
 
 
 @dataclass(frozen=True)
@@ -288,6 +289,7 @@ class RunFiles:
             teleports=stats.teleports,
             repositionings=stats.repositionings,
             suboptimal_batches=stats.suboptimal_batches,
+            suboptimal_offline_windows=stats.suboptimal_offline_windows,
             push_errors=stats.push_errors,
             interrupted=stats.interrupted,
             step_length=cfg.simulation.step_length,

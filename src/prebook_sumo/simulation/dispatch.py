@@ -78,6 +78,7 @@ class Dispatch:
         self.say(f"pre-booking: planning {len(pre)} requests with {self.cfg.operator.prebooking} ...")
         o0 = time.perf_counter()
         result = self._timed(lambda: self.operator.prebook(pre, states))
+        self.count.suboptimal_offline_windows += result.windows_at_limit
         self.say(
             f"pre-booking: {len(result.accepted)} accepted, {len(result.rejected)} rejected "
             f"in {time.perf_counter() - o0:.1f} s"

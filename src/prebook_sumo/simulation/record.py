@@ -109,6 +109,7 @@ class Counters:
     sumo_seconds: float = 0.0
     batches: int = 0
     suboptimal_batches: int = 0  # solver stopped at its time limit: result may depend on load
+    suboptimal_offline_windows: int = 0  # the same for the offline plan's solves (FBO windows)
     push_errors: int = 0
     teleports: int = 0
     repositionings: int = 0
@@ -122,6 +123,7 @@ class Counters:
             teleports=self.teleports,
             repositionings=self.repositionings,
             suboptimal_batches=self.suboptimal_batches,
+            suboptimal_offline_windows=self.suboptimal_offline_windows,
             push_errors=self.push_errors,
             interrupted=interrupted,
         )

@@ -51,10 +51,11 @@ time limit; then the best solution found (at worst :func:`greedy_chains`) is use
 from __future__ import annotations
 
 import itertools
+import logging
 import math
 import time
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from prebook_sumo.config import FboConfig
 from prebook_sumo.model import RequestId, ServiceParams, TripSpec, VehicleState
@@ -103,6 +104,9 @@ __all__ = [
 
 _is_solution = is_solution  # the name the first tests used
 _paths = paths_of
+
+
+log = logging.getLogger(__name__)
 
 
 @dataclass(frozen=True, slots=True)
@@ -269,7 +273,21 @@ class FboPlanner:
         result = audit(schedules, by_id, vehicles, oracle, params, time.perf_counter() - start)
         if not math.isfinite(result.objective):
             raise AssertionError("FBO produced a non-finite objective")
-        return result
+        # A window cut by the wall-clock limit keeps its best plan so far, which depends on
+        # how much of the machine the process got (the demo at 25 % pre-booked: its first
+        # window needs minutes of CPU to prove its optimum, and on a loaded machine 900 s of
+        # wall time gave it ~150 s); say so, and count it for kpis.json
+        cut = [s for s in self.last_stats if s.status != "OPTIMAL"]
+        for s in cut:
+            log.warning(
+                "FBO: the window from batch %d (%d bundles) stopped at its %.0f s time limit (%s); "
+                "the plan depends on the machine's speed",
+                s.first_batch,
+                s.n_bundles,
+                self.config.time_limit,
+                s.status,
+            )
+        return replace(result, windows_at_limit=len(cut)) if cut else result
 
     def _true_end(
         self,
