@@ -46,7 +46,8 @@ from prebook_sumo.model import (
 from prebook_sumo.network.oracle import NetworkOracle
 from prebook_sumo.planning.interfaces import OfflineResult, OnlineDecision, OnlineProblem, PrebookingPlanner
 from prebook_sumo.planning.offline.common import PlanningBug
-from prebook_sumo.planning.offline.insertion import VehiclePlan, fast_best_insertion
+from prebook_sumo.planning.offline.insertion import VehiclePlan
+from prebook_sumo.planning.offline.local_insert import exact_best_insertion
 from prebook_sumo.planning.schedule import Schedule, evaluate, relax_to_plan
 
 IMPROVEMENT_EPS = 1e-6  # €: a re-optimized plan must be better by more than rounding
@@ -144,7 +145,7 @@ def insert_prebookings(
         )
         best = None
         for vid in near:
-            ins = fast_best_insertion(plans[vid], trip, trips, oracle, params)
+            ins = exact_best_insertion(plans[vid], trip, trips, oracle, params)
             if ins is not None and (best is None or (ins.delta, vid) < (best[1].delta, best[0])):
                 best = (vid, ins)
         if best is None:

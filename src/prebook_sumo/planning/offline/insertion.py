@@ -26,6 +26,10 @@ quadratic in positions times linear in checking. Instead
 
 The bounds need no triangle inequality and no FIFO travel times, so the result equals
 :func:`prebook_sumo.planning.schedule.best_insertion` on the whole schedule (tested).
+
+The planner itself calls :func:`~prebook_sumo.planning.offline.local_insert.
+exact_best_insertion`, which returns exactly :func:`fast_best_insertion`'s insertion
+(tested bit for bit) but evaluates only the local check's near-ties on the suffix.
 """
 
 from __future__ import annotations
@@ -232,6 +236,9 @@ class InsertionPlanner:
         oracle: NetworkOracle,
         params: ServiceParams,
     ) -> OfflineResult:
+        # the local check imports this module (VehiclePlan), hence imported here
+        from prebook_sumo.planning.offline.local_insert import exact_best_insertion
+
         start = time.perf_counter()
         by_id = check_inputs(trips, vehicles)
         plans = [VehiclePlan.build(v, (), by_id, oracle, params) for v in vehicles]
@@ -245,7 +252,7 @@ class InsertionPlanner:
             )
             best: tuple[float, int, Insertion] | None = None
             for i in near:
-                ins = fast_best_insertion(plans[i], trip, by_id, oracle, params)
+                ins = exact_best_insertion(plans[i], trip, by_id, oracle, params)
                 if ins is not None and (best is None or (ins.delta, i) < best[:2]):
                     best = (ins.delta, i, ins)
             if best is not None:

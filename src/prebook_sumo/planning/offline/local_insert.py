@@ -38,7 +38,7 @@ from dataclasses import dataclass
 from prebook_sumo.model import Position, RequestId, ServiceParams, StopKind, TripSpec
 from prebook_sumo.network.oracle import NetworkOracle
 from prebook_sumo.planning.offline.common import PlanningBug
-from prebook_sumo.planning.offline.insertion import PlanSums, VehiclePlan
+from prebook_sumo.planning.offline.insertion import PlanSums, VehiclePlan, fast_best_insertion
 from prebook_sumo.planning.schedule import TIME_EPS, Insertion, Schedule, evaluate, stops_for
 
 
@@ -208,3 +208,82 @@ def _after_dropoff(
     if t + tt(pos, end.position, t) > end.latest_arrival + TIME_EPS:
         return None
     return d + dist(pos, end.position) - (sums.distance[n] + sums.end_distance), lat - sums.lateness[n]
+
+
+TIE_REL = 1e-9
+"""Relative width of the near-tie window of :func:`exact_best_insertion` (times the
+magnitude of the objective's terms; see there)."""
+
+TIE_ABS = 1e-9
+"""Absolute width (EUR) added to it."""
+
+
+def exact_best_insertion(
+    plan: VehiclePlan,
+    trip: TripSpec,
+    trips: Mapping[RequestId, TripSpec],
+    oracle: NetworkOracle,
+    params: ServiceParams,
+) -> Insertion | None:
+    """Exactly :func:`~prebook_sumo.planning.offline.insertion.fast_best_insertion`'s
+    insertion (the same schedule and the same bits of ``delta``), at the cost of the local
+    check plus one suffix evaluation per near-tie.
+
+    The local :func:`candidates` are the reference's feasible candidates (the same ``(i,
+    j)`` pairs: both apply the same bounds, the local walk repeats
+    :func:`~prebook_sumo.planning.schedule.evaluate`'s time arithmetic operation for
+    operation, and it leaves a candidate out only where that arithmetic breaks a
+    constraint, or once the times agree bit for bit with the feasible plan's). Their deltas
+    and the reference's are the same exact sum of the same floating-point terms, summed in
+    another order, so each is within a rounding bound ``B`` of it; ``B`` is below ``2 (n +
+    8) u`` times the sum ``M`` of the magnitudes of the terms (distance and lateness
+    costs, penalties) of the old and the new schedule, ``u = 2**-53``. The reference's
+    minimum therefore lies within ``4 B`` of the local minimum. With non-negative terms a
+    candidate's ``M`` is the plan's plus its change (``delta + P``), so the window
+    ``TIE_REL * scale + TIE_ABS`` with ``scale`` = the plan's term magnitudes, ``(n + 4) P``
+    and ``|local minimum + P|`` holds every candidate the reference could choose (``M`` is at most twice
+    ``scale`` for the candidates near the minimum) with a margin of more than 50 for ``n``
+    up to 10,000 stops (5,000 for 100). The candidates in the window
+    are re-evaluated with the reference's arithmetic (``evaluate`` of the suffix less the
+    plan's suffix objective) and the reference's key ``(delta, i, j)`` picks one; the
+    returned :class:`~prebook_sumo.planning.schedule.Insertion` is built as the
+    reference builds it. Should a windowed candidate be infeasible for ``evaluate`` (the
+    premise broken), the reference itself answers. ``trips`` must contain ``trip`` and
+    ``plan`` must not serve it."""
+    found = list(candidates(plan, trip, trips, oracle, params))
+    if not found:
+        return None
+    low = min(found)[0]
+    sums = plan.sums(trips, oracle)
+    stops, starts = plan.stops, plan.starts
+    lateness = sum(
+        abs(start - trips[s.request_id].earliest_pickup)
+        for s, start in zip(stops, starts, strict=True)
+        if s.kind is StopKind.DROPOFF
+    )
+    penalty = abs(params.penalty)
+    scale = (
+        abs(params.c_dis_per_m) * (sums.distance[-1] + sums.end_distance)
+        + abs(params.c_vot_per_s) * lateness
+        + penalty * (len(stops) + 4)
+        + abs(low + params.penalty)
+    )
+    window = low + TIE_REL * scale + TIE_ABS
+    pickup, dropoff = stops_for(trip)
+    best: tuple[float, int, int, Schedule] | None = None
+    for local, i, j in found:
+        if local > window:
+            continue
+        cand = (pickup, *stops[i:j], dropoff, *stops[j:])
+        ev = evaluate(plan.states[i], cand, trips, oracle, params)
+        if not ev.feasible:
+            return fast_best_insertion(plan, trip, trips, oracle, params)
+        delta = ev.objective - plan.suffix_objective(i, trips, oracle, params)
+        if best is None or (delta, i, j) < best[:3]:
+            best = (delta, i, j, stops[:i] + cand)
+    assert best is not None  # the local minimum is in the window
+    schedule = best[3]
+    full = evaluate(plan.vehicle, schedule, trips, oracle, params)
+    if not full.feasible:
+        raise PlanningBug(f"suffix check accepted an infeasible insertion of {trip.id}: {full.reason}")
+    return Insertion(schedule, full, full.objective - plan.objective)
