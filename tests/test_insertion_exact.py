@@ -14,8 +14,12 @@ from prebook_sumo.config import InsertionConfig
 from prebook_sumo.model import EndConstraint, RequestKind
 from prebook_sumo.planning.offline import local_insert
 from prebook_sumo.planning.offline.insertion import InsertionPlanner, VehiclePlan, fast_best_insertion
-from prebook_sumo.planning.offline.local_insert import exact_best_insertion, local_best_insertion
-from prebook_sumo.planning.schedule import make_trip
+from prebook_sumo.planning.offline.local_insert import (
+    exact_best_insertion,
+    local_best_insertion,
+    resumed_evaluation,
+)
+from prebook_sumo.planning.schedule import evaluate, make_trip, stops_for
 from test_lns_local import ORACLES, _plans
 
 from fakes import PARAMS, random_request, random_vehicle
@@ -159,3 +163,28 @@ def test_a_broken_premise_falls_back_to_the_reference(monkeypatch):
     got = exact_best_insertion(plan, late, trips, net, PARAMS)
     assert asked == [late.id]
     _same(got, fast_best_insertion(plan, late, trips, net, PARAMS))
+
+
+@pytest.mark.parametrize("oracle", ORACLES, ids=ORACLES.keys())
+@pytest.mark.parametrize("seed", range(3))
+def test_resumed_evaluation_is_evaluate(oracle, seed):
+    """evaluate's Evaluation of the whole schedule, bit for bit, for every (i, j) of some
+    requests into random plans (infeasible ones: the same verdict and reason)."""
+    net = ORACLES[oracle]
+    plans, trips, others = _plans(500 + seed, net, n_requests=60, n_vehicles=3)
+    feasible = 0
+    for plan in plans:
+        for trip in others[:15]:
+            pickup, dropoff = stops_for(trip)
+            n = len(plan.stops)
+            for i in range(n + 1):
+                for j in range(i, n + 1):
+                    cand = (pickup, *plan.stops[i:j], dropoff, *plan.stops[j:])
+                    ref = evaluate(plan.vehicle, plan.stops[:i] + cand, trips, net, PARAMS)
+                    got = resumed_evaluation(plan, i, cand, trips, net, PARAMS)
+                    assert (got.feasible, got.reason) == (ref.feasible, ref.reason)
+                    if ref.feasible:
+                        assert got == ref
+                        assert got.objective == ref.objective
+                        feasible += 1
+    assert feasible

@@ -63,11 +63,19 @@ class PlanSums:
     ``lateness[k]`` (drop-off time - earliest pick-up, over the drop-offs) after the first
     ``k`` stops, and ``end_distance``, the drive from the last stop to the end constraint
     (0 without one). An insertion's objective change is then the change of the part of
-    the schedule it touches."""
+    the schedule it touches. ``distance[k]`` and ``lateness[k]`` are bit for bit
+    :func:`~prebook_sumo.planning.schedule.evaluate`'s running sums after ``k`` stops (the
+    same additions in the same order), so an evaluation of a changed schedule can resume
+    from them. ``served``: the drop-offs' requests in order, ``served_before[k]`` of them
+    among the first ``k`` stops; ``abs_lateness``: the sum of the drop-offs' absolute
+    lateness (a magnitude for rounding bounds)."""
 
     distance: tuple[float, ...]
     lateness: tuple[float, ...]
     end_distance: float
+    served: tuple[RequestId, ...] = ()
+    served_before: tuple[int, ...] = (0,)
+    abs_lateness: float = 0.0
 
 
 @dataclass
@@ -151,18 +159,22 @@ class VehiclePlan:
     def sums(self, trips: Mapping[RequestId, TripSpec], oracle: NetworkOracle) -> PlanSums:
         """The plan's :class:`PlanSums` (computed once: plans are replaced, never changed)."""
         if self._sums is None:
-            dist, late = [0.0], [0.0]
-            pos, d, lateness = self.vehicle.position, 0.0, 0.0
+            dist, late, served, before = [0.0], [0.0], [], [0]
+            pos, d, lateness, magnitude = self.vehicle.position, 0.0, 0.0, 0.0
             for stop, start in zip(self.stops, self.starts, strict=True):
                 d += oracle.distance(pos, stop.position)
                 if stop.kind is StopKind.DROPOFF:
-                    lateness += start - trips[stop.request_id].earliest_pickup
+                    term = start - trips[stop.request_id].earliest_pickup
+                    lateness += term
+                    magnitude += abs(term)
+                    served.append(stop.request_id)
                 dist.append(d)
                 late.append(lateness)
+                before.append(len(served))
                 pos = stop.position
             end = self.vehicle.end_constraint
             end_d = oracle.distance(pos, end.position) if end is not None else 0.0
-            self._sums = PlanSums(tuple(dist), tuple(late), end_d)
+            self._sums = PlanSums(tuple(dist), tuple(late), end_d, tuple(served), tuple(before), magnitude)
         return self._sums
 
 

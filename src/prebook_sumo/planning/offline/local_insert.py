@@ -39,7 +39,7 @@ from prebook_sumo.model import Position, RequestId, ServiceParams, StopKind, Tri
 from prebook_sumo.network.oracle import NetworkOracle
 from prebook_sumo.planning.offline.common import PlanningBug
 from prebook_sumo.planning.offline.insertion import PlanSums, VehiclePlan, fast_best_insertion
-from prebook_sumo.planning.schedule import TIME_EPS, Insertion, Schedule, evaluate, stops_for
+from prebook_sumo.planning.schedule import TIME_EPS, Evaluation, Insertion, Schedule, evaluate, stops_for
 
 
 @dataclass(frozen=True, slots=True)
@@ -245,9 +245,11 @@ def exact_best_insertion(
     ``scale`` for the candidates near the minimum) with a margin of more than 50 for ``n``
     up to 10,000 stops (5,000 for 100). The candidates in the window
     are re-evaluated with the reference's arithmetic (``evaluate`` of the suffix less the
-    plan's suffix objective) and the reference's key ``(delta, i, j)`` picks one; the
-    returned :class:`~prebook_sumo.planning.schedule.Insertion` is built as the
-    reference builds it. Should a windowed candidate be infeasible for ``evaluate`` (the
+    plan's suffix objective) and the reference's key ``(delta, i, j)`` picks one; a window
+    of one candidate is the reference's choice as it stands (the usual case). The returned
+    :class:`~prebook_sumo.planning.schedule.Insertion` is the reference's: its evaluation
+    of the whole schedule is resumed from the plan's prefix (:func:`resumed_evaluation`,
+    bit for bit ``evaluate``'s). Should ``evaluate`` refuse a windowed candidate (the
     premise broken), the reference itself answers. ``trips`` must contain ``trip`` and
     ``plan`` must not serve it."""
     found = list(candidates(plan, trip, trips, oracle, params))
@@ -255,35 +257,99 @@ def exact_best_insertion(
         return None
     low = min(found)[0]
     sums = plan.sums(trips, oracle)
-    stops, starts = plan.stops, plan.starts
-    lateness = sum(
-        abs(start - trips[s.request_id].earliest_pickup)
-        for s, start in zip(stops, starts, strict=True)
-        if s.kind is StopKind.DROPOFF
-    )
-    penalty = abs(params.penalty)
+    stops = plan.stops
     scale = (
         abs(params.c_dis_per_m) * (sums.distance[-1] + sums.end_distance)
-        + abs(params.c_vot_per_s) * lateness
-        + penalty * (len(stops) + 4)
+        + abs(params.c_vot_per_s) * sums.abs_lateness
+        + abs(params.penalty) * (len(stops) + 4)
         + abs(low + params.penalty)
     )
     window = low + TIE_REL * scale + TIE_ABS
+    near = [(i, j) for local, i, j in found if local <= window]
     pickup, dropoff = stops_for(trip)
-    best: tuple[float, int, int, Schedule] | None = None
-    for local, i, j in found:
-        if local > window:
-            continue
-        cand = (pickup, *stops[i:j], dropoff, *stops[j:])
-        ev = evaluate(plan.states[i], cand, trips, oracle, params)
-        if not ev.feasible:
-            return fast_best_insertion(plan, trip, trips, oracle, params)
-        delta = ev.objective - plan.suffix_objective(i, trips, oracle, params)
-        if best is None or (delta, i, j) < best[:3]:
-            best = (delta, i, j, stops[:i] + cand)
-    assert best is not None  # the local minimum is in the window
-    schedule = best[3]
-    full = evaluate(plan.vehicle, schedule, trips, oracle, params)
+    if len(near) == 1:  # the reference's choice: no need for its arithmetic
+        (i, j), best = near[0], None
+    else:
+        best = None
+        for i, j in near:
+            cand = (pickup, *stops[i:j], dropoff, *stops[j:])
+            ev = evaluate(plan.states[i], cand, trips, oracle, params)
+            if not ev.feasible:
+                return fast_best_insertion(plan, trip, trips, oracle, params)
+            delta = ev.objective - plan.suffix_objective(i, trips, oracle, params)
+            if best is None or (delta, i, j) < best:
+                best = (delta, i, j)
+        _, i, j = best
+    cand = (pickup, *stops[i:j], dropoff, *stops[j:])
+    full = resumed_evaluation(plan, i, cand, trips, oracle, params)
     if not full.feasible:
+        if best is None:  # the premise broken (evaluate refuses the local check's only choice)
+            return fast_best_insertion(plan, trip, trips, oracle, params)
         raise PlanningBug(f"suffix check accepted an infeasible insertion of {trip.id}: {full.reason}")
-    return Insertion(schedule, full, full.objective - plan.objective)
+    return Insertion(stops[:i] + cand, full, full.objective - plan.objective)
+
+
+def resumed_evaluation(
+    plan: VehiclePlan,
+    i: int,
+    suffix: Schedule,
+    trips: Mapping[RequestId, TripSpec],
+    oracle: NetworkOracle,
+    params: ServiceParams,
+) -> Evaluation:
+    """``evaluate(plan.vehicle, plan.stops[:i] + suffix, trips, oracle, params)``, bit for
+    bit, walking ``suffix`` only: the prefix's times are ``plan.states[i]`` and its running
+    sums :class:`~prebook_sumo.planning.offline.insertion.PlanSums` (the same additions in
+    the same order). The loop mirrors :func:`~prebook_sumo.planning.schedule.evaluate`'s
+    (its operations, checks and order; tests compare the two)."""
+    sums = plan.sums(trips, oracle)
+    vehicle = plan.states[i]
+    pos, t = vehicle.position, vehicle.time
+    pickup_time = {ob.request_id: ob.pickup_time for ob in vehicle.onboard}
+    load = len(pickup_time)
+    picked: set[RequestId] = set()
+    dropped = list(sums.served[: sums.served_before[i]])
+    distance = sums.distance[i]
+    lateness_sum = sums.lateness[i]
+    tt, dist = oracle.travel_time, oracle.distance
+    for stop in suffix:
+        trip = trips.get(stop.request_id)
+        if trip is None:
+            return Evaluation(False, f"stop of unknown request {stop.request_id}")
+        arrival = t + tt(pos, stop.position, t)
+        distance += dist(pos, stop.position)
+        if stop.kind is StopKind.PICKUP:
+            if stop.request_id in pickup_time or stop.request_id in picked:
+                return Evaluation(False, f"request {stop.request_id} picked up twice")
+            start = max(arrival, trip.earliest_pickup)
+            if start > trip.latest_pickup + TIME_EPS:
+                return Evaluation(False, f"request {stop.request_id} picked up after its latest pick-up")
+            picked.add(stop.request_id)
+            pickup_time[stop.request_id] = start
+            load += 1
+            if load > params.capacity:
+                return Evaluation(False, f"capacity exceeded at pick-up of {stop.request_id}")
+        else:
+            start = arrival
+            p = pickup_time.pop(stop.request_id, None)
+            if p is None:
+                return Evaluation(False, f"request {stop.request_id} dropped off before pick-up")
+            if start - p > trip.max_ride_time + TIME_EPS:
+                return Evaluation(False, f"request {stop.request_id} rides longer than allowed")
+            load -= 1
+            dropped.append(stop.request_id)
+            lateness_sum += start - trip.earliest_pickup
+        t = start + params.boarding_time
+        pos = stop.position
+    if pickup_time:
+        return Evaluation(False, f"request(s) {sorted(pickup_time)} never dropped off")
+    end = plan.vehicle.end_constraint
+    if end is not None:
+        arrival = t + tt(pos, end.position, t)
+        if arrival > end.latest_arrival + TIME_EPS:
+            return Evaluation(False, f"vehicle {vehicle.id} misses its end constraint")
+        distance += dist(pos, end.position)
+    objective = (
+        params.c_dis_per_m * distance + params.c_vot_per_s * lateness_sum - params.penalty * len(dropped)
+    )
+    return Evaluation(True, "", objective, distance, t, pos, (), tuple(dropped))
