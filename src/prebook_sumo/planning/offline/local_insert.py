@@ -268,22 +268,20 @@ def exact_best_insertion(
     near = [(i, j) for local, i, j in found if local <= window]
     pickup, dropoff = stops_for(trip)
     if len(near) == 1:  # the reference's choice: no need for its arithmetic
-        (i, j), best = near[0], None
+        i, j = near[0]
     else:
-        best = None
+        keyed: list[tuple[float, int, int]] = []  # the reference's key of each near-tie
         for i, j in near:
             cand = (pickup, *stops[i:j], dropoff, *stops[j:])
             ev = evaluate(plan.states[i], cand, trips, oracle, params)
             if not ev.feasible:
                 return fast_best_insertion(plan, trip, trips, oracle, params)
-            delta = ev.objective - plan.suffix_objective(i, trips, oracle, params)
-            if best is None or (delta, i, j) < best:
-                best = (delta, i, j)
-        _, i, j = best
+            keyed.append((ev.objective - plan.suffix_objective(i, trips, oracle, params), i, j))
+        _, i, j = min(keyed)
     cand = (pickup, *stops[i:j], dropoff, *stops[j:])
     full = resumed_evaluation(plan, i, cand, trips, oracle, params)
     if not full.feasible:
-        if best is None:  # the premise broken (evaluate refuses the local check's only choice)
+        if len(near) == 1:  # the premise broken (evaluate refuses the local check's only choice)
             return fast_best_insertion(plan, trip, trips, oracle, params)
         raise PlanningBug(f"suffix check accepted an infeasible insertion of {trip.id}: {full.reason}")
     return Insertion(stops[:i] + cand, full, full.objective - plan.objective)
