@@ -144,6 +144,50 @@ def test_a_vehicle_teleported_ahead_still_serves_its_customer(tmp_path: Path):
     assert first["arrival"] < first["planned_arrival"] - 1.0  # the jump saved driving time
 
 
+def test_a_vehicle_teleported_out_of_a_jam_past_its_stop_still_serves_its_customers(
+    tmp_path: Path, caplog: pytest.LogCaptureFixture
+):
+    """The edge of a busy vehicle's next stop is blocked (filled by a stopped long vehicle):
+    the vehicle waits at the junction until SUMO teleports it. The stop's edge has no room,
+    so without a run-out SUMO would remove it ("teleports beyond arrival edge") and its
+    customers would end as lost_vehicle. It is put back past its stop instead, sent back,
+    and every customer it carried or had planned is served once the blocker leaves."""
+    settings = ["simulation.end=2400", "output.progress=false", "operator.online=insertion"]
+    cfg = load_config(DEMO_CONFIG, settings)
+    sim = CoSimulation(cfg, tmp_path, progress=False)
+    hit: dict[str, Any] = {}
+
+    def inject() -> None:
+        api = sim.session.api
+        for veh in sorted(sim.vehicles.values(), key=lambda v: v.id):
+            if not veh.onboard or veh.phase.at_stop or veh.target is None:
+                continue
+            route = api.vehicle.getRoute(veh.id)
+            ahead = route[api.vehicle.getRouteIndex(veh.id) :]
+            edge = veh.target.position.edge
+            approaching = len(ahead) >= 3 and ahead[-1] == edge and edge not in ahead[:-1]
+            if approaching and api.edge.getLastStepVehicleNumber(edge) == 0:
+                break
+        else:
+            pytest.fail("no busy vehicle two edges before an empty stop edge at the fault time")
+        planned = [s.request_id for s in veh.queue if s.request_id not in veh.onboard]
+        hit.update(vehicle=veh.id, customers=[*veh.onboard, *planned], edge=edge)
+        hit["blockers"] = faults.block_edge(sim.session, edge, duration=600.0)
+
+    sim.step_hooks.append(faults.at(FAULT_AT, inject))
+    with caplog.at_level("WARNING", logger="prebook_sumo.simulation.loop"):
+        sim.run()
+        sim.finish()
+    assert hit.get("blockers"), "the fault was never injected"
+    warned = [r.getMessage() for r in caplog.records]
+    assert any(f"vehicle {hit['vehicle']} was teleported past its stop" in m for m in warned), warned
+    req, kpis, _ = _nothing_lost(sim, tmp_path)
+    assert kpis["fleet"]["teleports"] >= 1 and "lost_vehicle" not in kpis
+    assert req.set_index("id").loc[hit["customers"], "status"].eq("served").all()
+    assert hit["vehicle"] in set(sim.fleet()["vehicle"])
+    assert "beyond arrival edge" not in (tmp_path / "sumo.log").read_text()
+
+
 def test_a_vehicle_removed_with_a_customer_on_board_ends_its_customers_as_lost_vehicle(tmp_path: Path):
     """A busy vehicle removed through libsumo: its customers (on board and planned) end as
     lost_vehicle, named in requests.csv, request_log.csv, kpis.json, the audit and the report; the run and

@@ -216,8 +216,25 @@ class CoSimulation:
         s0 = time.perf_counter()
         t = self._svc().session.step()
         self.count.sumo_seconds += time.perf_counter() - s0
-        self.count.teleports += self._svc().session.teleports(self.fleet_ids)
+        self._keep_teleported(t)
         return t
+
+    def _keep_teleported(self, t: float) -> None:
+        """A fleet vehicle SUMO starts to teleport out of a jam gets a run-out past its
+        route's end, so the teleport cannot remove it with its customers; one put back on a
+        lane past its stop (SUMO skipped the stop) is sent back to it at once."""
+        session = self._svc().session
+        started = session.teleports_started(self.fleet_ids)
+        self.count.teleports += len(started)
+        for vid in started:
+            if vid in self.vehicles:
+                tail = session.extend_beyond_route(vid)
+                log.warning("t=%s: SUMO teleports fleet vehicle %s out of a jam (run-out %s)", t, vid, tail)
+        for vid in session.teleports_ended(self.fleet_ids):
+            veh = self.vehicles.get(vid)
+            if veh is not None and not session.has_stop(vid):
+                log.warning("t=%s: fleet vehicle %s was teleported past its stop; sent back to it", t, vid)
+                veh.plan_pending, veh.retry_at = True, -1.0
 
     def _lose_vanished(self, t: float) -> None:
         """Fleet vehicles SUMO removed leave the fleet; their customers end as lost_vehicle."""

@@ -1,7 +1,8 @@
 """Faults in SUMO's traffic, injected into a running co-simulation (for tests and what-ifs).
 
 A fault is a change SUMO's traffic could bring by itself: a lane closed, an edge slowed to
-a crawl, a vehicle moved elsewhere (a teleport), a vehicle removed. Each helper makes one
+a crawl, an edge blocked by a stopped vehicle (a jam), a vehicle moved elsewhere (a
+teleport), a vehicle removed. Each helper makes one
 such change through the session's libsumo API; :func:`at` turns it into a step hook of
 :class:`~prebook_sumo.simulation.loop.CoSimulation` (``on_step``, called with the time
 before every SUMO step) that fires once::
@@ -18,6 +19,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
+from prebook_sumo.sumo.process import allows_cars
 from prebook_sumo.sumo.session import FLEET_VCLASS, SumoSession
 
 
@@ -54,3 +56,33 @@ def teleport(session: SumoSession, vehicle: str, edge: str, offset: float) -> No
 def remove_vehicle(session: SumoSession, vehicle: str) -> None:
     """Remove ``vehicle`` from the simulation, as SUMO does after a failed teleport."""
     session.api.vehicle.remove(vehicle)
+
+
+def block_edge(session: SumoSession, edge: str, duration: float) -> list[str]:
+    """Fill every car lane of ``edge`` with one long vehicle that stands still for
+    ``duration`` s: a jam no one can enter (e.g. a broken-down truck). A fleet vehicle
+    heading into it waits at the junction until SUMO teleports it; the blockers' ids."""
+    api = session.api
+    vtype = "fault_blocker"
+    if vtype not in api.vehicletype.getIDList():
+        api.vehicletype.copy("DEFAULT_VEHTYPE", vtype)
+        api.vehicletype.setMinGap(vtype, 0.0)
+    route = f"fault_route_{edge}"
+    if route not in api.route.getIDList():
+        api.route.add(route, [edge])
+    ids = []
+    for k in range(int(api.edge.getLaneNumber(edge))):
+        lane = f"{edge}_{k}"
+        if not allows_cars(api, lane):
+            continue
+        end = float(api.lane.getLength(lane)) - 0.5
+        vid = f"fault_blocker_{edge}_{k}"
+        # a type per length: the blocker covers the whole lane but its first metre
+        api.vehicletype.copy(vtype, vid)
+        api.vehicletype.setLength(vid, end - 1.0)
+        api.vehicle.add(
+            vid, route, typeID=vid, depart="now", departLane=str(k), departPos=f"{end:.2f}", departSpeed="0"
+        )
+        api.vehicle.setStop(vid, edge, pos=end, laneIndex=k, duration=duration)
+        ids.append(vid)
+    return ids

@@ -37,6 +37,9 @@ EMISSIONS_FLEET = "edgedata_emissions_fleet.xml.gz"
 EMISSIONS_PERIOD = 3600.0  # s: hourly, what traffic-impact studies report
 HOLD = 1.0e7  # "forever": stops are ended by resume()
 STOP_LENGTH = 8.0  # parking stop area before the stop position [m]
+RUN_OUT = 1000.0  # m of edges appended to a teleporting fleet vehicle's route
+RUN_OUT_EDGES = 30  # at most this many
+RUN_OUT_TRIES = 4  # first edges of a run-out tried before the vehicle keeps its route
 PARKING = 1  # stop flag
 DECEL = 4.5  # m/s^2 of the fleet vType, used to find a point the vehicle can still brake for
 FCD_FILE = "fcd_fleet.xml.gz"  # fleet-only FCD (output.fcd_period > 0)
@@ -157,7 +160,69 @@ class SumoSession(SumoProcess):
         """Vehicles teleported in the last step (of ``fleet`` only, if given)."""
         if fleet is None:
             return int(self.api.simulation.getStartingTeleportNumber())
-        return sum(vid in fleet for vid in self.api.simulation.getStartingTeleportIDList())
+        return len(self.teleports_started(fleet))
+
+    def teleports_started(self, fleet: Collection[str]) -> list[str]:
+        """The vehicles of ``fleet`` that began a jam teleport in the last step."""
+        return [vid for vid in self.api.simulation.getStartingTeleportIDList() if vid in fleet]
+
+    def teleports_ended(self, fleet: Collection[str]) -> list[str]:
+        """The vehicles of ``fleet`` that SUMO put back on a lane after a teleport in the
+        last step."""
+        return [vid for vid in self.api.simulation.getEndingTeleportIDList() if vid in fleet]
+
+    def extend_beyond_route(self, vid: str) -> list[str]:
+        """Append a run-out of :data:`RUN_OUT` m of edges to a teleporting vehicle's route;
+        the edges appended.
+
+        A fleet vehicle's route ends at its next stop. A vehicle stuck in a jam (at a yield,
+        behind a blocked edge) is teleported along its route to the first edge with room;
+        if its last edge, the stop's, has none, SUMO removes it ("teleports beyond arrival
+        edge") with its customers on board. With a run-out (if SUMO takes one) the teleport ends on one of its
+        edges instead: the stop is skipped (SUMO says so), and the loop sends the vehicle
+        back to it (:meth:`has_stop`). Only teleporting vehicles get one, so the driving of
+        every other vehicle stays exactly what it was."""
+        v = self.api.vehicle
+        route = list(v.getRoute(vid))
+        here = max(0, int(v.getRouteIndex(vid)))
+        refused: set[str] = set()
+        for _ in range(RUN_OUT_TRIES):  # SUMO may refuse a turn (e.g. a lane closed to cars)
+            tail = self._run_out(route[-1], set(route) | refused)
+            if not tail:
+                return []
+            try:
+                v.setRoute(vid, route[here:] + tail)
+            except self._api.TraCIException:
+                refused.add(tail[0])
+                continue
+            return tail
+        return []
+
+    def _run_out(self, edge: str, avoid: set[str]) -> list[str]:
+        """Successor edges from ``edge`` (straight ahead first, never back onto an edge in
+        ``avoid``) until :data:`RUN_OUT` m or a dead end; deterministic."""
+        api, length = self.api, 0.0
+        tail: list[str] = []
+        while length < RUN_OUT and len(tail) < RUN_OUT_EDGES:
+            links = []
+            for k in range(int(api.edge.getLaneNumber(edge))):
+                for link in api.lane.getLinks(f"{edge}_{k}"):
+                    lane, direction = link[0], link[6]
+                    if allows_cars(api, lane):
+                        links.append((direction != "s", lane.rsplit("_", 1)[0], lane))
+            nxt = next((n for _, n, _ in sorted(links) if n not in avoid and not n.startswith(":")), None)
+            if nxt is None:
+                break
+            tail.append(nxt)
+            avoid.add(nxt)
+            length += float(api.lane.getLength(f"{nxt}_0"))
+            edge = nxt
+        return tail
+
+    def has_stop(self, vid: str) -> bool:
+        """Whether the vehicle still has a pending stop in SUMO (a teleport past its stop
+        makes SUMO skip it)."""
+        return bool(self.api.vehicle.getStops(vid))
 
     # -- traffic -----------------------------------------------------------------------
     def edge_travel_times(self, edges: tuple[str, ...]) -> list[float]:
