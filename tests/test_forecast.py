@@ -99,6 +99,22 @@ def test_deterministic_for_a_seed():
     assert ghosts_on_plane(20, 7)(ORACLE) != ghosts_on_plane(20, 8)(ORACLE)
 
 
+@pytest.mark.parametrize("seed", [0, 1, 2, 3])
+def test_the_fast_insertion_check_plans_what_the_reference_plans(monkeypatch, seed):
+    """Re-inserting pre-bookings with the local check gives the plan the reference check
+    (:func:`fast_best_insertion`) gives, stop for stop (the I base too)."""
+    from prebook_sumo.planning.offline import forecast, local_insert
+    from prebook_sumo.planning.offline.insertion import fast_best_insertion
+
+    trips, vehicles = loaded_instance(seed)
+    fast = ForecastPlanner(BASES["insertion"](), ghosts_on_plane(30, seed))(trips, vehicles, ORACLE, PARAMS)
+    monkeypatch.setattr(forecast, "exact_best_insertion", fast_best_insertion)
+    monkeypatch.setattr(local_insert, "exact_best_insertion", fast_best_insertion)
+    ref = ForecastPlanner(BASES["insertion"](), ghosts_on_plane(30, seed))(trips, vehicles, ORACLE, PARAMS)
+    assert fast.schedules == ref.schedules and fast.accepted == ref.accepted
+    assert fast.objective == ref.objective
+
+
 def test_no_ghosts_returns_the_plain_plan():
     """An empty forecast leaves the plain plan as it is."""
     trips, vehicles = loaded_instance(0)

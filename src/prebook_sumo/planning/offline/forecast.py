@@ -46,7 +46,8 @@ from prebook_sumo.model import Request, RequestId, ServiceParams, StopKind, Trip
 from prebook_sumo.network.oracle import NetworkOracle
 from prebook_sumo.planning.interfaces import OfflineResult, PrebookingPlanner
 from prebook_sumo.planning.offline.common import audit, check_inputs, sort_key
-from prebook_sumo.planning.offline.insertion import VehiclePlan, fast_best_insertion
+from prebook_sumo.planning.offline.insertion import VehiclePlan
+from prebook_sumo.planning.offline.local_insert import exact_best_insertion
 from prebook_sumo.planning.schedule import Insertion, Schedule, evaluate, make_trip
 
 log = logging.getLogger(__name__)
@@ -167,7 +168,7 @@ class ForecastPlanner:
         )
         best: tuple[float, int, Insertion] | None = None
         for i in near:
-            ins = fast_best_insertion(plans[i], trip, trips, oracle, params)
+            ins = exact_best_insertion(plans[i], trip, trips, oracle, params)
             if ins is not None and (best is None or (ins.delta, i) < best[:2]):
                 best = (ins.delta, i, ins)
         if best is None:
@@ -203,7 +204,7 @@ def _strip(
         plan = VehiclePlan.build(v, (), trips, oracle, params)
         own = sorted((trips[s.request_id] for s in stops if s.kind is StopKind.PICKUP), key=sort_key)
         for trip in own:
-            ins = fast_best_insertion(plan, trip, trips, oracle, params)
+            ins = exact_best_insertion(plan, trip, trips, oracle, params)
             if ins is None:
                 left_out.add(trip.id)
             else:
