@@ -21,21 +21,20 @@ candidates' order, two processes with different ``PYTHONHASHSEED`` both give thi
 ``kpis.json`` must be identical except for its wall-clock times. Regenerate a golden copy
 only for a change that is meant to change decisions, and say so in the commit.
 
-``demo_pb25`` has a second copy, ``demo_pb25_machine_b``: on the machines of a later session
-(AMD EPYC, no AVX-512) the commit that made the first copy, aa685be, and every commit since give
-this other day, the same in six runs (three commits, fresh and cached speed calibration,
-numba's generic CPU target), while the first copy came from, and passed CI on, earlier
-machines. Both are days the same code makes; which one depends on the machine, for a reason
-not found yet (issue 13's note). A run must equal one of them byte for byte, tables and KPIs
-of the same copy; a third day fails.
-
-A third day was seen on loaded machines (a load of 6-9 on 2 cores): FBO's first window
-(2,409 bundles, 82,730 edges) needs minutes of CPU to prove its optimum, and its 900 s
-wall-clock limit then gave it ~150 s of CPU, so HiGHS returned its best plan so far (one
-request fewer in that window) and the day went another way. The case's FBO limit is now
-3,600 s, and the test first checks that no solver stopped at its limit
-(``wall_seconds.suboptimal_batches`` and ``suboptimal_offline_windows`` in ``kpis.json``), so
-a machine too slow for the case says so instead of showing a third day.
+``demo_pb25`` had a second copy, ``demo_pb25_machine_b``: on AMD EPYC machines (no AVX-512)
+the same code gave another day than on the earlier machines that made the first copy, for a
+reason never found; and on loaded machines a third day appeared, because FBO's first window
+(2,409 bundles, 82,730 edges) needed ~330 s of CPU to prove its optimum and its wall-clock
+limit cut it. Both copies were replaced when FBO's HiGHS solve got its objective scaled
+(issue 13, :func:`prebook_sumo.planning.highs.scale_objective`): that window now proves
+the same optimal objective (-559,909.7386 EUR, equal to 1e-8 EUR) in ~29 s, but HiGHS's
+other path ends in another of its equal-cost optima, so the plan and the day differ (the
+same 56 pre-bookings accepted, the same 2 refused). The new copy is the same with another
+``PYTHONHASHSEED`` and beside a busy process. ``ALTERNATES`` stays for a machine that
+makes another day again. The case's FBO limit stays 3,600 s, and the test first checks
+that no solver stopped at its limit (``wall_seconds.suboptimal_batches`` and
+``suboptimal_offline_windows`` in ``kpis.json``), so a machine too slow for the case says
+so instead of showing another day.
 """
 
 from __future__ import annotations
@@ -57,9 +56,8 @@ CASES = {
     "demo": [],
     # solver limits far above what the solvers need: the decisions must not depend on the
     # machine's speed (with the default 10 s / 30 s limits a loaded machine cut solves short).
-    # FBO's first window needs minutes of CPU to prove its optimum (~380 s on a quiet
-    # machine); at a load of 6-9 a 900 s wall-clock limit gave it ~150 s and cut it, which
-    # was the "third day" seen on loaded machines. 3,600 s holds at a sixth of a core.
+    # FBO's first window needed minutes of CPU to prove its optimum before its objective
+    # was scaled (~30 s now); 3,600 s holds at a small part of a core.
     "demo_pb25": [
         "demand.prebooking_share=0.25",
         "operator.fbo.time_limit=3600",
@@ -75,7 +73,7 @@ def _kpis_without_wall_times(path: Path) -> dict:
 
 
 # cases whose day depends on the machine (see the module docstring): the other copies
-ALTERNATES = {"demo_pb25": ("demo_pb25_machine_b",)}
+ALTERNATES: dict[str, tuple[str, ...]] = {}
 
 
 def _equals_copy(run_dir: Path, golden: Path) -> list[str]:

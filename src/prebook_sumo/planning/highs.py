@@ -1,4 +1,4 @@
-"""Two things every HiGHS solve of the planners needs (the online ILP and FBO's flow ILP).
+"""What every HiGHS solve of the planners needs (the online ILP and FBO's flow ILP).
 
 * :func:`quiet_highs`: a ``Highs`` instance without the banner its constructor prints to the
   process's stdout (C level, so ``contextlib.redirect_stdout`` cannot catch it), which would
@@ -19,6 +19,11 @@
   :mod:`prebook_sumo.planning.bundles`; this setting removes the other possible source. No
   cost was measurable: 977 s of operator time against 1,038 s with parallel workers,
   overlapping runs on a loaded machine.)
+* :func:`scale_objective`: integer costs of ~1e7 (FBO's, 1,000 units per euro) make HiGHS
+  warn of "excessively large costs" and crawl: the demo's first FBO window at 25 %
+  pre-booked (2,409 bundles, 82,730 edges) spent 205 s of CPU in the root's cut loop without
+  an incumbent better than rounding, and needed ~380 s to its optimum; scaled by 2^-5, HiGHS
+  proves the same optimum in 25 s.
 """
 
 from __future__ import annotations
@@ -47,3 +52,24 @@ def run_highs(highspy: Any, h: Any) -> Any:
     h.setOptionValue("mip_search_simulate_concurrency", True)
     highspy.Highs.resetGlobalScheduler(True)
     return h.run()
+
+
+TARGET_COST = 2.0**20
+"""Largest absolute cost (~1e6) HiGHS is left to solve unscaled."""
+
+
+def scale_objective(h: Any, cost: Any, abs_gap: float) -> int:
+    """Scale the objective of ``h`` by a power of two, ``2^s`` with the smallest ``s <= 0``
+    that brings the largest of ``cost`` to at most :data:`TARGET_COST` (HiGHS's own
+    advice for badly scaled costs: ``user_objective_scale``), and set the absolute MIP gap
+    to ``abs_gap`` in the unscaled objective (HiGHS compares gaps in the scaled one). A
+    power of two changes no cost's digits, and ``abs_gap`` below one unit of integer costs
+    still proves the integer optimum. Returns ``s``."""
+    largest = max((abs(float(c)) for c in cost), default=0.0)
+    s = 0
+    while largest * 2.0**s > TARGET_COST:
+        s -= 1
+    if s:
+        h.setOptionValue("user_objective_scale", s)
+    h.setOptionValue("mip_abs_gap", abs_gap * 2.0**s)
+    return s

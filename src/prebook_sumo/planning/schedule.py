@@ -83,6 +83,19 @@ class Evaluation:
     served: tuple[RequestId, ...] = ()
 
 
+@dataclass(frozen=True, slots=True)
+class Prefix:
+    """What :func:`evaluate` has summed over a schedule's first stops: their distance, the
+    drop-offs' lateness (drop-off - earliest pick-up) and the requests dropped off, in
+    order. With the vehicle's state after those stops, an evaluation of the rest resumes
+    from it and gives the whole schedule's result bit for bit (the same additions in the
+    same order), walking only the rest (the offline planners' local insertion check)."""
+
+    distance: float
+    lateness: float
+    served: tuple[RequestId, ...]
+
+
 def evaluate(
     vehicle: VehicleState,
     stops: Sequence[Stop],
@@ -92,12 +105,15 @@ def evaluate(
     *,
     with_timings: bool = False,
     relaxed: bool = False,
+    prefix: Prefix | None = None,
 ) -> Evaluation:
     """Check a schedule from the vehicle's state and compute its objective.
 
     ``relaxed=True`` ignores the time limits (latest pick-up, ride time, end constraint)
     and checks only structure and capacity: used to measure how late an already accepted
-    plan has become under real traffic (see :func:`relax_to_plan`).
+    plan has become under real traffic (see :func:`relax_to_plan`). With ``prefix``,
+    ``stops`` continue a schedule whose first stops brought the vehicle to ``vehicle``
+    (see :class:`Prefix`).
     """
     pos, t = vehicle.position, vehicle.time
     pickup_time = {ob.request_id: ob.pickup_time for ob in vehicle.onboard}
@@ -105,9 +121,12 @@ def evaluate(
     if load > params.capacity:
         return Evaluation(False, f"vehicle {vehicle.id} starts with {load} on board > capacity")
     picked: set[RequestId] = set()
-    dropped: list[RequestId] = []
-    distance = 0.0
-    lateness_sum = 0.0
+    if prefix is None:
+        dropped: list[RequestId] = []
+        distance = 0.0
+        lateness_sum = 0.0
+    else:
+        dropped, distance, lateness_sum = list(prefix.served), prefix.distance, prefix.lateness
     timings: list[StopTiming] = []
     for stop in stops:
         trip = trips.get(stop.request_id)

@@ -12,9 +12,9 @@ Both backends get the same rows, the same integer costs (:data:`COST_SCALE` unit
 and the same warm start (the better of :func:`greedy_chains` from scratch and from the
 previous window's plan, passed to HiGHS as a complete point), honour the time limit and
 thread count, and return the incumbent if they find nothing better. ``highs`` is highspy's
-branch-and-cut with gaps set so the integer optimum is proved and presolve off (see
-:func:`solve_highs`); ``cpsat`` is the original backend. Measured on the Manhattan day in
-``benchmarks/results/fbo_manhattan.md``.
+branch-and-cut with gaps set so the integer optimum is proved, the objective scaled to
+HiGHS's liking and presolve off (see :func:`solve_highs`); ``cpsat`` is the original
+backend. Measured on the Manhattan day in ``benchmarks/results/fbo_manhattan.md``.
 """
 
 from __future__ import annotations
@@ -26,7 +26,7 @@ import numpy as np
 from ortools.sat.python import cp_model
 
 from prebook_sumo.model import RequestId
-from prebook_sumo.planning.highs import quiet_highs, run_highs
+from prebook_sumo.planning.highs import quiet_highs, run_highs, scale_objective
 from prebook_sumo.planning.offline.fbo_graph import Bundle, Edge, EndState
 
 COST_SCALE = 1000
@@ -187,7 +187,7 @@ def solve_highs(
     h.setOptionValue("time_limit", float(time_limit))
     h.setOptionValue("threads", int(num_workers))
     h.setOptionValue("mip_rel_gap", 0.0)
-    h.setOptionValue("mip_abs_gap", 0.5)
+    scale_objective(h, cost, abs_gap=0.5)  # integer costs: a gap below 1 is optimal
     h.setOptionValue("random_seed", 0)
     # HiGHS 1.16's presolve ran for minutes without looking at the time limit on a
     # window of 2,301 bundles / 81k edges (the demo at 25 % pre-booked); without it

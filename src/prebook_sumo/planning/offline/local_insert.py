@@ -39,7 +39,15 @@ from prebook_sumo.model import Position, RequestId, ServiceParams, StopKind, Tri
 from prebook_sumo.network.oracle import NetworkOracle
 from prebook_sumo.planning.offline.common import PlanningBug
 from prebook_sumo.planning.offline.insertion import PlanSums, VehiclePlan, fast_best_insertion
-from prebook_sumo.planning.schedule import TIME_EPS, Evaluation, Insertion, Schedule, evaluate, stops_for
+from prebook_sumo.planning.schedule import (
+    TIME_EPS,
+    Evaluation,
+    Insertion,
+    Prefix,
+    Schedule,
+    evaluate,
+    stops_for,
+)
 
 
 @dataclass(frozen=True, slots=True)
@@ -298,56 +306,7 @@ def resumed_evaluation(
     """``evaluate(plan.vehicle, plan.stops[:i] + suffix, trips, oracle, params)``, bit for
     bit, walking ``suffix`` only: the prefix's times are ``plan.states[i]`` and its running
     sums :class:`~prebook_sumo.planning.offline.insertion.PlanSums` (the same additions in
-    the same order). The loop mirrors :func:`~prebook_sumo.planning.schedule.evaluate`'s
-    (its operations, checks and order; tests compare the two)."""
+    the same order as :func:`~prebook_sumo.planning.schedule.evaluate`'s; tests compare)."""
     sums = plan.sums(trips, oracle)
-    vehicle = plan.states[i]
-    pos, t = vehicle.position, vehicle.time
-    pickup_time = {ob.request_id: ob.pickup_time for ob in vehicle.onboard}
-    load = len(pickup_time)
-    picked: set[RequestId] = set()
-    dropped = list(sums.served[: sums.served_before[i]])
-    distance = sums.distance[i]
-    lateness_sum = sums.lateness[i]
-    tt, dist = oracle.travel_time, oracle.distance
-    for stop in suffix:
-        trip = trips.get(stop.request_id)
-        if trip is None:
-            return Evaluation(False, f"stop of unknown request {stop.request_id}")
-        arrival = t + tt(pos, stop.position, t)
-        distance += dist(pos, stop.position)
-        if stop.kind is StopKind.PICKUP:
-            if stop.request_id in pickup_time or stop.request_id in picked:
-                return Evaluation(False, f"request {stop.request_id} picked up twice")
-            start = max(arrival, trip.earliest_pickup)
-            if start > trip.latest_pickup + TIME_EPS:
-                return Evaluation(False, f"request {stop.request_id} picked up after its latest pick-up")
-            picked.add(stop.request_id)
-            pickup_time[stop.request_id] = start
-            load += 1
-            if load > params.capacity:
-                return Evaluation(False, f"capacity exceeded at pick-up of {stop.request_id}")
-        else:
-            start = arrival
-            p = pickup_time.pop(stop.request_id, None)
-            if p is None:
-                return Evaluation(False, f"request {stop.request_id} dropped off before pick-up")
-            if start - p > trip.max_ride_time + TIME_EPS:
-                return Evaluation(False, f"request {stop.request_id} rides longer than allowed")
-            load -= 1
-            dropped.append(stop.request_id)
-            lateness_sum += start - trip.earliest_pickup
-        t = start + params.boarding_time
-        pos = stop.position
-    if pickup_time:
-        return Evaluation(False, f"request(s) {sorted(pickup_time)} never dropped off")
-    end = plan.vehicle.end_constraint
-    if end is not None:
-        arrival = t + tt(pos, end.position, t)
-        if arrival > end.latest_arrival + TIME_EPS:
-            return Evaluation(False, f"vehicle {vehicle.id} misses its end constraint")
-        distance += dist(pos, end.position)
-    objective = (
-        params.c_dis_per_m * distance + params.c_vot_per_s * lateness_sum - params.penalty * len(dropped)
-    )
-    return Evaluation(True, "", objective, distance, t, pos, (), tuple(dropped))
+    prefix = Prefix(sums.distance[i], sums.lateness[i], sums.served[: sums.served_before[i]])
+    return evaluate(plan.states[i], suffix, trips, oracle, params, prefix=prefix)
