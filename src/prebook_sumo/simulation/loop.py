@@ -226,11 +226,13 @@ class CoSimulation:
         session = self._svc().session
         started = session.teleports_started(self.fleet_ids)
         self.count.teleports += len(started)
+        ended = session.teleports_ended(self.fleet_ids)
         for vid in started:
-            if vid in self.vehicles:
+            # one put back in the same step (the next edge had room) drives on unchanged
+            if vid in self.vehicles and vid not in ended:
                 tail = session.extend_beyond_route(vid)
                 log.warning("t=%s: SUMO teleports fleet vehicle %s out of a jam (run-out %s)", t, vid, tail)
-        for vid in session.teleports_ended(self.fleet_ids):
+        for vid in ended:
             veh = self.vehicles.get(vid)
             if veh is not None and not session.has_stop(vid):
                 log.warning("t=%s: fleet vehicle %s was teleported past its stop; sent back to it", t, vid)
