@@ -21,6 +21,7 @@ from prebook_sumo.studies.sweep import (
     RunOutcome,
     RunStatus,
     RunTask,
+    expected_runs,
     is_complete,
     load_study,
     plan_runs,
@@ -106,6 +107,44 @@ def test_run_names_are_stable_and_unique(tmp_path: Path) -> None:
     assert [t.name for t in plan_runs(spec)] == [t.name for t in tasks]
 
 
+HORIZONS = {"operator.t_short": [360, 540, 720], "operator.t_rev": [360, 540, 720]}
+
+
+def test_require_keeps_only_the_grid_points_that_meet_it(tmp_path: Path) -> None:
+    """``require`` drops the horizon pairs the config refuses (T_rev < T_short) from the
+    study: not planned, not counted, not missing in the report; without it the sweep
+    refuses the grid before any run."""
+    with pytest.raises(ConfigError, match="must be >="):
+        sweep(load_study(_study(tmp_path, HORIZONS, [1])), _never, progress=False)
+    spec = load_study(_study(tmp_path, HORIZONS, [1, 2], require=["operator.t_rev >= operator.t_short"]))
+    tasks = plan_runs(spec)
+    pairs = [(dict(t.point)["operator.t_short"], dict(t.point)["operator.t_rev"]) for t in tasks]
+    assert spec.n_runs == len(tasks) == 12  # 6 pairs x 2 seeds
+    assert sorted(set(pairs)) == [(s, r) for s in (360, 540, 720) for r in (360, 540, 720) if r >= s]
+    names = expected_runs(
+        {k: list(v) for k, v in HORIZONS.items()}, [1, 2], [str(r) for r in spec.require], dict(spec.fixed)
+    )
+    assert names == [t.name for t in tasks]
+    fixed_rule = load_study(
+        _study(tmp_path, {"fleet.size": [5, 10, 20]}, [1], require=["fleet.size < 15", "fleet.size != 5"])
+    )
+    assert [dict(t.point)["fleet.size"] for t in plan_runs(fixed_rule)] == [10]
+
+
+@pytest.mark.parametrize(
+    ("require", "message"),
+    [
+        (["operator.t_rev => operator.t_short"], "must be 'KEY OP KEY'"),
+        (["operator.t_rev >= operator.t_long"], "operator.t_long .* is not a key of grid or set"),
+        (["operator.t_rev < 100"], "no grid point meets require"),
+        ("operator.t_rev >= operator.t_short", "must be a list"),
+    ],
+)
+def test_a_bad_require_is_refused_at_load(tmp_path: Path, require: object, message: str) -> None:
+    with pytest.raises(ConfigError, match=message):
+        load_study(_study(tmp_path, HORIZONS, [1], require=require))
+
+
 # -- figures and report on a synthetic table (no SUMO) ------------------------------------
 
 
@@ -148,13 +187,39 @@ def _fake_table(fleets: list[int], repos: list[bool] | None) -> pd.DataFrame:
 def test_figures_degrade_when_a_dimension_is_absent(
     tmp_path: Path, fleets: list[int], repos: list | None
 ) -> None:
-    """Every study figure is drawn with or without fleet/repositioning dimensions."""
+    """Every study figure of a share grid is drawn with or without fleet/repositioning
+    dimensions (the horizon figure only for a grid of both horizons)."""
     paths = figures.study_figures(_fake_table(fleets, repos), tmp_path)
-    assert [p.name for p in paths] == [name for name, _ in figures.STUDY_FIGURES]
+    assert [p.name for p in paths] == [name for name, _ in figures.STUDY_FIGURES if name != "horizons.png"]
     assert all(p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" for p in paths)
     assert figures.group_columns(_fake_table(fleets, repos)) == (
         ["fleet_size", "repositioning"] if repos else []
     )
+
+
+def test_horizon_figure_of_a_horizon_grid(tmp_path: Path) -> None:
+    """A T_short x T_rev grid (pairs with T_rev >= T_short, two seeds) gets the horizon
+    heat maps, the means over the seeds in their cells; a grid without them does not."""
+    rows = [
+        {
+            "run": f"{s}-{r}-{seed}",
+            "status": "done",
+            "seed": seed,
+            "prebooking_share": 0.25,
+            "operator.t_short": s,
+            "operator.t_rev": r,
+            "objective_eur": -1000.0 * (s + r) - seed,
+            "operator_seconds": 10.0 + seed,
+            "service_rate_on_demand": 0.9,
+        }
+        for s in (360, 540)
+        for r in (360, 540)
+        if r >= s
+        for seed in (1, 2)
+    ]
+    path = figures.horizons(pd.DataFrame(rows), tmp_path / "horizons.png")
+    assert path is not None and path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert figures.horizons(_fake_table([5], None), tmp_path / "none.png") is None
 
 
 def test_figures_without_completed_runs_are_skipped(tmp_path: Path) -> None:
@@ -332,3 +397,5 @@ def test_studies_shipped_with_the_repository_are_valid() -> None:
     assert grid.n_runs == 108 and grid.seed_keys == ("simulation.seed", "demand.seed")
     assert grid.results == ROOT / "results" / "seed_study"
     assert grid.grid[0].values == share.grid[0].values and len(grid.grid[1].values) == 3
+    horizons = load_study(ROOT / "configs" / "studies" / "seed_horizons.yaml")
+    assert horizons.n_runs == 15 and horizons.results == ROOT / "results" / "seed_horizons"

@@ -194,11 +194,51 @@ def wait_and_detour(table: pd.DataFrame, path: Path) -> Path | None:
     return _save(fig, path)
 
 
+HORIZON_KEYS = ("operator.t_short", "operator.t_rev")
+
+
+def horizons(table: pd.DataFrame, path: Path) -> Path | None:
+    """The seed's horizon figure: objective [€], operator time [s] and on-demand service
+    rate over T_short x T_rev (means over the request sets, each cell labelled), for a
+    study whose grid has both horizons."""
+    t = _done(table)
+    if t.empty or not set(HORIZON_KEYS) <= set(t.columns):
+        return None
+    short, rev = HORIZON_KEYS
+    if t[short].nunique() < 2 and t[rev].nunique() < 2:
+        return None
+    panels = [
+        (c, label)
+        for c, label in (
+            ("objective_eur", "objective [€]"),
+            ("operator_seconds", "operator time [s]"),
+            ("service_rate_on_demand", "on-demand served"),
+        )
+        if c in t
+    ]
+    fig = Figure(figsize=(5.2 * len(panels), 4.2))
+    for ax, (col, label) in zip(fig.subplots(1, len(panels), squeeze=False)[0], panels, strict=True):
+        values = pd.to_numeric(t[col], errors="coerce")
+        pivot = values.groupby([t[rev], t[short]]).mean().unstack(short).sort_index(ascending=False)
+        im = ax.imshow(pivot.to_numpy(dtype=float), cmap="viridis", aspect="auto")
+        ax.set_xticks(range(len(pivot.columns)), [f"{c:g}" for c in pivot.columns])
+        ax.set_yticks(range(len(pivot.index)), [f"{r:g}" for r in pivot.index])
+        ax.set_xlabel("T_short [s]")
+        ax.set_ylabel("T_rev [s]")
+        for (i, j), v in pd.DataFrame(pivot.to_numpy(dtype=float)).stack().items():
+            text = f"{v:.3f}" if abs(v) < 10 else f"{v:,.0f}"
+            ax.text(j, i, text, ha="center", va="center", color="w", fontsize=7)
+        fig.colorbar(im, ax=ax, label=label)
+        ax.set_title(label)
+    return _save(fig, path)
+
+
 STUDY_FIGURES = (
     ("objective_break_even.png", objective_and_break_even),
     ("served_rejected.png", served_rejected),
     ("fleet_km.png", distances),
     ("wait_detour.png", wait_and_detour),
+    ("horizons.png", horizons),
 )
 
 

@@ -236,7 +236,8 @@ def _missing(spec: dict, table: pd.DataFrame) -> list[str]:
     if "grid" not in spec or "seeds" not in spec:
         return []
     done = set(table.loc[table["status"] == "done", "run"]) if len(table) else set()
-    return [name for name in expected_runs(spec["grid"], spec["seeds"]) if name not in done]
+    expected = expected_runs(spec["grid"], spec["seeds"], spec.get("require", ()), spec.get("set"))
+    return [name for name in expected if name not in done]
 
 
 def _findings(spec: dict, table: pd.DataFrame) -> pd.DataFrame:

@@ -13,7 +13,14 @@ A study YAML (``configs/studies/*.yaml``)::
     seeds: [42]                      # the seeds of each grid point
     seed_keys: [simulation.seed]     # optional: the config keys each seed is written to;
                                      # add demand.seed to draw a request set per seed
+    require:                         # optional: the grid points that belong to the study
+      - operator.t_rev >= operator.t_short
     results: ../../results/demo_share  # optional: the committed record (see record.py)
+
+A ``require`` entry compares a grid or ``set`` key with another such key or a number
+(``>=``, ``>``, ``<=``, ``<``, ``==``, ``!=``); points where one fails are not part of the
+study (not run, not missing), e.g. the horizon grid's pairs with T_rev < T_short, which the
+config refuses.
 
 Every key is validated at entry (:func:`load_study`); every grid point's config is then
 validated before any run starts (:func:`prebook_sumo.studies.sweep.plan_runs`). The run
@@ -24,8 +31,9 @@ expected runs are known without running anything (:func:`expected_runs`).
 from __future__ import annotations
 
 import json
+import operator
 import re
-from collections.abc import Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from itertools import product
 from pathlib import Path
@@ -37,7 +45,7 @@ from prebook_sumo.yaml_input import parse_yaml, read_text_file
 GridValue = bool | int | float | str
 """A grid or ``set`` value: a YAML scalar (a config key takes no lists or mappings)."""
 
-STUDY_KEYS = ("name", "base", "output", "set", "grid", "seeds", "seed_keys", "results")
+STUDY_KEYS = ("name", "base", "output", "set", "grid", "seeds", "seed_keys", "require", "results")
 SEED_KEYS = ("simulation.seed", "demand.seed")  # config keys a study's seeds may be written to
 RESERVED_KEYS = {
     "simulation.seed": "give seeds in the study's `seeds:` list",
@@ -54,6 +62,72 @@ class GridAxis:
     values: tuple[GridValue, ...]
 
 
+COMPARISONS: dict[str, Callable[[Any, Any], bool]] = {
+    ">=": operator.ge,
+    "<=": operator.le,
+    "==": operator.eq,
+    "!=": operator.ne,
+    ">": operator.gt,
+    "<": operator.lt,
+}
+
+
+@dataclass(frozen=True)
+class Requirement:
+    """``left op right`` over a grid point's values (``right``: a key or a number)."""
+
+    left: str
+    op: str
+    right: str | float
+
+    def holds(self, values: Mapping[str, GridValue]) -> bool:
+        right = values[self.right] if isinstance(self.right, str) else self.right
+        return COMPARISONS[self.op](values[self.left], right)
+
+    def __str__(self) -> str:
+        right = self.right if isinstance(self.right, str) else f"{self.right:g}"
+        return f"{self.left} {self.op} {right}"
+
+
+def parse_requirement(text: Any, where: str, keys: Sequence[str]) -> Requirement:
+    """``"KEY OP KEY"`` or ``"KEY OP NUMBER"`` with KEY a grid or set key."""
+    m = (
+        re.fullmatch(r"\s*([a-z0-9_.]+)\s*(>=|<=|==|!=|>|<)\s*(\S+)\s*", text)
+        if isinstance(text, str)
+        else None
+    )
+    if m is None:
+        raise ConfigError(
+            f"{where}: {text!r} must be 'KEY OP KEY' or 'KEY OP NUMBER' with OP one of "
+            f"{', '.join(COMPARISONS)}, e.g. 'operator.t_rev >= operator.t_short'"
+        )
+    left, op, raw = m.groups()
+    try:
+        right: str | float = float(raw)
+    except ValueError:
+        right = raw
+    for key in (left, right) if isinstance(right, str) else (left,):
+        if key not in keys:
+            raise ConfigError(f"{where}: {key} in {text!r} is not a key of grid or set ({', '.join(keys)})")
+    return Requirement(left, op, right)
+
+
+def admitted(
+    grid: Mapping[str, Sequence[GridValue]],
+    fixed: Mapping[str, GridValue],
+    require: Sequence[Requirement],
+) -> list[tuple[GridValue, ...]]:
+    """The value tuples of the grid's cartesian product (file order) that meet every
+    requirement."""
+    keys = list(grid)
+    out = []
+    for values in product(*grid.values()):
+        point = {**fixed, **dict(zip(keys, values, strict=True))}
+        if all(r.holds(point) for r in require):
+            out.append(values)
+    return out
+
+
 @dataclass(frozen=True)
 class StudySpec:
     """A validated study file."""
@@ -67,13 +141,15 @@ class StudySpec:
     seeds: tuple[int, ...]
     seed_keys: tuple[str, ...] = ("simulation.seed",)
     results: Path | None = None
+    require: tuple[Requirement, ...] = ()
+
+    def points(self) -> list[tuple[GridValue, ...]]:
+        """The grid's value tuples that belong to the study (``require``), in sweep order."""
+        return admitted({a.key: a.values for a in self.grid}, dict(self.fixed), self.require)
 
     @property
     def n_runs(self) -> int:
-        n = len(self.seeds)
-        for axis in self.grid:
-            n *= len(axis.values)
-        return n
+        return len(self.seeds) * len(self.points())
 
 
 # -- loading and validation ---------------------------------------------------------------
@@ -164,14 +240,24 @@ def load_study(path: Path) -> StudySpec:
     if res_raw is not None and (not isinstance(res_raw, str) or not res_raw):
         raise ConfigError(f"{path}: results = {res_raw!r} must be a folder path (the committed record)")
     results = (path.parent / res_raw).resolve() if res_raw else None
+    req_raw = data.get("require") or []
+    if not isinstance(req_raw, list):
+        raise ConfigError(
+            f"{path}: require must be a list of comparisons, e.g. ['operator.t_rev >= operator.t_short']"
+        )
+    keys = [*(k for k, _ in fixed), *(a.key for a in axes)]
+    require = tuple(parse_requirement(r, f"{path}: require", keys) for r in req_raw)
     if results is not None and results == output:
         raise ConfigError(
             f"{path}: results and output are the same folder {results}; the record keeps only "
             "the small files of each run, apart from the runs' full outputs"
         )
-    return StudySpec(
-        name, path.resolve(), base, output, fixed, tuple(axes), tuple(seeds_raw), seed_keys, results
+    spec = StudySpec(
+        name, path.resolve(), base, output, fixed, tuple(axes), tuple(seeds_raw), seed_keys, results, require
     )
+    if not spec.points():
+        raise ConfigError(f"{path}: no grid point meets require ({'; '.join(map(str, require))})")
+    return spec
 
 
 def _seed_keys(
@@ -219,13 +305,22 @@ def run_name(point: Sequence[tuple[str, GridValue]], seed: int, labels: dict[str
     return "__".join([*parts, f"seed={seed}"])
 
 
-def expected_runs(grid: dict[str, list[GridValue]], seeds: Sequence[int]) -> list[str]:
-    """Names of every run of a grid (as in ``study.resolved.json``), in sweep order."""
+def expected_runs(
+    grid: dict[str, list[GridValue]],
+    seeds: Sequence[int],
+    require: Sequence[str] = (),
+    fixed: Mapping[str, GridValue] | None = None,
+) -> list[str]:
+    """Names of every run of a grid (as in ``study.resolved.json``: its ``require`` and
+    ``set`` too), in sweep order."""
     axes = [GridAxis(k, tuple(v)) for k, v in grid.items()]
     labels = grid_labels(axes)
+    fixed = dict(fixed or {})
+    keys = [*fixed, *grid]
+    rules = [parse_requirement(r, "study.resolved.json: require", keys) for r in require]
     return [
         run_name(tuple(zip(grid, values, strict=True)), seed, labels)
-        for values in product(*(a.values for a in axes))
+        for values in admitted(grid, fixed, rules)
         for seed in seeds
     ]
 

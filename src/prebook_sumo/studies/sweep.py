@@ -22,7 +22,6 @@ import time
 import traceback
 from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass
-from itertools import product
 from pathlib import Path
 
 from tqdm import tqdm
@@ -103,7 +102,7 @@ def plan_runs(spec: StudySpec) -> list[RunTask]:
     fixed = [f"{k}={override_text(v)}" for k, v in spec.fixed]
     tasks: list[RunTask] = []
     seen: dict[str, tuple[tuple[str, GridValue], ...]] = {}
-    for values in product(*(a.values for a in spec.grid)):
+    for values in spec.points():
         point = tuple((a.key, v) for a, v in zip(spec.grid, values, strict=True))
         for seed in spec.seeds:
             seeded = (f"{k}={seed}" for k in spec.seed_keys)
@@ -219,6 +218,7 @@ def write_spec(spec: StudySpec) -> None:
             "grid": {a.key: list(a.values) for a in spec.grid},
             "seeds": list(spec.seeds),
             "seed_keys": list(spec.seed_keys),
+            "require": [str(r) for r in spec.require],
             "runs": spec.n_runs,
         },
         indent=2,
