@@ -178,10 +178,10 @@ class SumoSession(SumoProcess):
         A fleet vehicle's route ends at its next stop. A vehicle stuck in a jam (at a yield,
         behind a blocked edge) is teleported along its route to the first edge with room;
         if its last edge, the stop's, has none, SUMO removes it ("teleports beyond arrival
-        edge") with its customers on board. With a run-out (if SUMO takes one) the teleport ends on one of its
-        edges instead: the stop is skipped (SUMO says so), and the loop sends the vehicle
-        back to it (:meth:`has_stop`). Only teleporting vehicles get one, so the driving of
-        every other vehicle stays exactly what it was."""
+        edge") with its customers on board. With a run-out (if SUMO takes one) the
+        teleport ends on one of its edges instead: the stop is skipped (SUMO says so), and
+        the loop sends the vehicle back to it (:meth:`has_stop`). Only vehicles still in
+        a teleport get one, so the driving of every other vehicle stays exactly what it was."""
         v = self.api.vehicle
         route = list(v.getRoute(vid))
         here = max(0, int(v.getRouteIndex(vid)))
