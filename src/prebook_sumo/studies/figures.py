@@ -210,7 +210,7 @@ def horizons(table: pd.DataFrame, path: Path) -> Path | None:
     panels = [
         (c, label)
         for c, label in (
-            ("objective_eur", "objective [€]"),
+            ("objective_eur", "objective [€] (lower is better)"),
             ("operator_seconds", "operator time [s]"),
             ("service_rate_on_demand", "on-demand served"),
         )
