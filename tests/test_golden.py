@@ -13,12 +13,7 @@ streams patched back in, the new code reproduced the old copies byte for byte, s
 are the only change. ``demo`` was regenerated once more for the online ILP's two-part solve
 (issue 13): the same optimal objective in every batch (``tests/test_recorded_batches.py``
 checks it), but in 4 of the demo's 70 batches a different one of several equal-cost optima
-(``demo_pb25`` kept its decisions), and again when the online ILP's HiGHS solve dropped
-presolve and the root's analytic centre (issue 13: 55 % less ILP time on the demo at 50 %
-pre-booked; the same optimal objective on each of the 40 biggest batches solved both ways,
-but from t = 502 s on another of a batch's equal-cost optima; the same 230 served, the same
-copy with another ``PYTHONHASHSEED`` and beside a busy process; ``demo_pb25`` kept its
-decisions). ``demo_pb25`` then failed in some processes and not in
+(``demo_pb25`` kept its decisions). ``demo_pb25`` then failed in some processes and not in
 others: bundle growth broke ties between equally good insertions in the order of a set of
 request ids, which follows Python's per-process string hashing; with that tie-break in the
 candidates' order, two processes with different ``PYTHONHASHSEED`` both give this copy
