@@ -35,6 +35,12 @@ makes another day again. The case's FBO limit stays 3,600 s, and the test first 
 that no solver stopped at its limit (``wall_seconds.suboptimal_batches`` and
 ``suboptimal_offline_windows`` in ``kpis.json``), so a machine too slow for the case says
 so instead of showing another day.
+
+Both copies were regenerated when a vehicle braking for its own stop got planned from that
+stop instead of from its braking point beyond it (issue 13,
+:func:`prebook_sumo.simulation.commands.divertible_state`; ``tests/test_divertible_state.py``):
+a change of decisions on purpose (the demo: 229 served instead of 230, the ETA error's
+absolute p90 10.3 % -> 8.1 %; ``demo_pb25``: the same 228 served).
 """
 
 from __future__ import annotations

@@ -2,14 +2,16 @@
 
 * :func:`divertible_state`: the vehicle's *divertible state* for the operator — moving: the
   first point on its current edge it can still brake for (on a junction: the start of the
-  edge it is heading into); at a stop: the stop, at the end of the service in progress.
+  edge it is heading into), or the stop it is braking for when that lies before this point;
+  at a stop: the stop, at the end of the service in progress.
 * :func:`push_plan`: the vehicle's queue as SUMO route (the oracle's fastest edges) to the
   next stop plus that stop. If SUMO refuses the stop (e.g. too close to brake), the vehicle
   is routed around the block instead; if SUMO refuses that route too (an edge closed to
   cars since the oracle was built), SUMO's own router for the fleet vType is asked. If SUMO
   refuses all three because an edge the plan needs (the stop's, or one on every way to it) is
   closed to the fleet in SUMO, that is traffic, not an error: the vehicle keeps its course
-  and the plan is pushed again every ``CLOSED_RETRY`` s until it goes through.
+  and the plan is pushed again every ``CLOSED_RETRY`` s until it goes through. A plan whose
+  next stop is the one the vehicle is braking for leaves SUMO's route and stop as they are.
 """
 
 from __future__ import annotations
@@ -36,6 +38,7 @@ MAX_PUSH_RETRIES = 30
 INSERT_STEPS = 600  # steps SUMO gets to insert and park the whole fleet
 MOVED = 0.5  # m of odometer since its release that tell "left the stop" from "still there"
 CLOSED_RETRY = 30.0  # s between pushes of a plan SUMO refuses for an edge closed to the fleet
+AT_STOP = 0.01  # m: a vehicle this close before or past its stop's offset is at it
 
 
 def divertible_state(veh: Vehicle, t: float, session: SumoSession, network: SumoNetwork) -> VehicleState:
@@ -58,8 +61,27 @@ def divertible_state(veh: Vehicle, t: float, session: SumoSession, network: Sumo
         return VehicleState(veh.id, Position(st.next_edge, 0.0), t + 1.0, onboard)
     length = network.edge_length(st.road)
     ahead = min(st.lane_position + st.speed**2 / (2 * DECEL) + BRAKE_MARGIN, length)
+    braking_for = _braking_for(veh, st.road, st.lane_position, ahead)
+    if braking_for is not None:
+        # the point it could divert at lies beyond its own stop: seen from there the stop
+        # is a loop around the block away, but SUMO is already braking for it
+        eta = t + network.time_on_edge(st.road, max(0.0, braking_for.offset - st.lane_position), t)
+        return VehicleState(veh.id, braking_for, eta, onboard)
     eta = t + network.time_on_edge(st.road, ahead - st.lane_position, t)
     return VehicleState(veh.id, Position(st.road, round(ahead, 2)), eta, onboard)
+
+
+def _braking_for(veh: Vehicle, road: str, lane_position: float, ahead: float) -> Position | None:
+    """The stop SUMO was given (``veh.target``) if it lies on ``road`` between the vehicle
+    and ``ahead``, the first point it could brake for a new stop: the vehicle reaches it
+    whatever the next plan says (measured on the demo: ~1 vehicle-hour in 2 has a batch where
+    this happens, and planning from ``ahead`` made its next stop look ~60 s away)."""
+    target = veh.target
+    if target is None or target.position.edge != road:
+        return None
+    if lane_position - AT_STOP <= target.position.offset <= ahead:
+        return target.position
+    return None
 
 
 def push_plan(veh: Vehicle, start: Position, session: SumoSession, network: SumoNetwork) -> int:
@@ -75,6 +97,13 @@ def push_plan(veh: Vehicle, start: Position, session: SumoSession, network: Sumo
     nxt = groups(veh.queue)[:1]
     stops, position = (tuple(nxt[0]), nxt[0][0].position) if nxt else ((), start)
     leave_by = veh.target.leave_by if veh.target is not None else None
+    if veh.target is not None and st.road == position.edge and position == veh.target.position == start:
+        # braking for this very stop (see divertible_state): SUMO keeps its route and stop;
+        # replacing the stop now could be refused as too close to brake for
+        veh.target = Leg(stops, position, leave_by)
+        veh.plan_pending = False
+        veh.push_failures, veh.retry_at = 0, -1.0
+        return 0
     refusals = 0
 
     def sumo_route(start: Position, to: Position, network: SumoNetwork) -> list[str]:
