@@ -41,6 +41,11 @@ stop instead of from its braking point beyond it (issue 13,
 :func:`prebook_sumo.simulation.commands.divertible_state`; ``tests/test_divertible_state.py``):
 a change of decisions on purpose (the demo: 229 served instead of 230, the ETA error's
 absolute p90 10.3 % -> 8.1 %; ``demo_pb25``: the same 228 served).
+``demo`` was regenerated once more when the online ILP's HiGHS solve dropped presolve and
+the root's analytic centre (issue 13; the same optimal objective in every batch, 55 % less
+ILP time on the demo at 50 % pre-booked): two batches chose another of their equal-cost
+optima, so three stops' plan times and planned arrivals differ (the same stops, arrivals
+and served; ``demo_pb25`` kept its decisions).
 """
 
 from __future__ import annotations

@@ -102,6 +102,12 @@ class HighsBackend:
         h.setOptionValue("threads", int(options.num_workers))
         h.setOptionValue("mip_rel_gap", 0.0)
         h.setOptionValue("mip_abs_gap", 0.5)  # integer costs: a gap below 1 is optimal
+        # measured on the 40 biggest batches of the demo at 50 % pre-booked (3,300-21,200
+        # columns), one thread: 12.5-13.3 s with the defaults, 7.4-7.9 s without presolve,
+        # 6.1 s without the root's analytic centre too (an interior-point solve of the whole
+        # LP for one heuristic); the same optimal objective in every batch
+        h.setOptionValue("presolve", "off")
+        h.setOptionValue("mip_find_analytic_centre", False)
         n = len(model.columns)
         # variables: binary columns
         cost = np.array([c.cost for c in model.columns], dtype=np.float64)
