@@ -12,7 +12,7 @@ import pytest
 from prebook_sumo.cli.main import main
 from prebook_sumo.errors import PrebookSumoError, RunFolderError
 from prebook_sumo.results.audit import Check, audit_run
-from synthetic_runs import TRIPS, request_rows, stop_rows, with_trip, write_run
+from synthetic_runs import TRIPS, Trip, request_rows, stop_rows, with_trip, write_run
 
 GOOD_STOPS_HEADER = "vehicle,edge,offset,arrival,departure,kind,boarded,alighted,occupancy_after,odometer"
 
@@ -188,3 +188,25 @@ def test_lost_vehicle_customer_is_a_broken_promise_not_lost_data(tmp_path):
     assert "1 customer(s) of a vehicle SUMO removed" in rep.summary()
     dropped = with_trip(trips, "late", dropoff=1580.0)  # lost with its vehicle, yet dropped off
     assert _audit(tmp_path / "b", dropped, stops=stops).count(Check.TWO_STATES) == 1
+
+
+def test_a_detour_over_the_limit_says_whether_the_ride_was_shared(tmp_path):
+    """``long`` rides alone (the drive itself outran the limit: traffic, not pooling); with
+    another customer picked up and dropped off during its ride it was shared."""
+    alone = _audit(tmp_path / "alone")
+    (finding,) = [f for f in alone.findings if f.check is Check.DETOUR_OVER]
+    assert finding.subject == "long" and finding.shared is False and "rode alone" in finding.message
+    assert alone.detours_alone == 1
+    assert "1 detour(s) over the limit (1 on rides alone)" in alone.summary()
+
+    trips = (*TRIPS, Trip("mid", 600.0, 600.0, 700.0))
+    stops = stop_rows(trips).sort_values("arrival", kind="stable").reset_index(drop=True)
+    stops["occupancy_after"] = (stops["kind"] == "pickup").astype(int).cumsum() - (
+        stops["kind"] == "dropoff"
+    ).astype(int).cumsum()
+    shared = _audit(tmp_path / "shared", trips, stops=stops)
+    assert shared.ok, shared.summary()  # a consistent stop log
+    (finding,) = [f for f in shared.findings if f.check is Check.DETOUR_OVER]
+    assert finding.subject == "long" and finding.shared is True and "rode alone" not in finding.message
+    assert shared.detours_alone == 0
+    assert "1 detour(s) over the limit (0 on rides alone)" in shared.summary()

@@ -16,7 +16,9 @@ Findings come in two families:
   ``lost_vehicle``: accounted for, but not served). The planner only accepts schedules
   that keep every promise, so they appear where SUMO's traffic differs from the plan
   (traffic lights, jams, a closed lane, a vehicle SUMO removed); they fail the audit only
-  when it is ``strict``.
+  when it is ``strict``. A detour says whether the ride was shared: on a ride alone (no
+  other stop between its pick-up and drop-off) no pooling made it long, the drive itself
+  did (e.g. 19 of 19 on the signalled Manhattan morning peak).
 """
 
 from __future__ import annotations
@@ -28,6 +30,7 @@ from dataclasses import dataclass, field
 from enum import Enum
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 
 from prebook_sumo.errors import RunFolderError
@@ -68,6 +71,9 @@ class Finding:
     check: Check
     message: str
     subject: str = ""
+    # a detour over the limit: whether the vehicle stopped for anyone else during the ride
+    # (False: the customer rode alone, so the direct drive itself outran the limit)
+    shared: bool | None = None
 
 
 @dataclass(frozen=True)
@@ -101,6 +107,12 @@ class AuditReport:
 
     def count(self, check: Check) -> int:
         return sum(f.check is check for f in self.findings)
+
+    @property
+    def detours_alone(self) -> int:
+        """Detours over the limit on rides without another stop between pick-up and
+        drop-off: not pooling but the drive itself (traffic, signals) made them too long."""
+        return sum(f.check is Check.DETOUR_OVER and f.shared is False for f in self.findings)
 
     def summary(self, *, strict: bool = False) -> str:
         passed = self.strict_ok if strict else self.ok
@@ -138,7 +150,9 @@ class AuditReport:
         lost = self.count(Check.LOST_VEHICLE)
         lines = [
             f"  promises broken by traffic: {self.count(Check.LATE_PICKUP)} late pick-up(s), "
-            f"{self.count(Check.DETOUR_OVER)} detour(s) over the limit ({tol})"
+            f"{self.count(Check.DETOUR_OVER)} detour(s) over the limit"
+            + (f" ({self.detours_alone} on rides alone)" if self.count(Check.DETOUR_OVER) else "")
+            + f" ({tol})"
             + (f", {lost} customer(s) of a vehicle SUMO removed" if lost else "")
             + f"; kept share {kept}; {effect}; e.g."
         ]
@@ -180,7 +194,7 @@ def audit_tables(
     served = requests[requests["status"] == "served"]
     findings = [
         *_statuses(requests, settings, interrupted),
-        *_promises(requests, rules),
+        *_promises(requests, rules, stops),
         *_stop_log(requests, stops, settings.capacity),
     ]
     checked: dict[str, float] = {"requests": len(requests), "served": len(served), "stops": len(stops)}
@@ -236,8 +250,9 @@ def _statuses(req: pd.DataFrame, settings: AuditSettings, interrupted: bool) -> 
     return out
 
 
-def _promises(req: pd.DataFrame, rules: PromiseRules) -> list[Finding]:
-    """Promises broken by traffic, as :func:`judge` (and so kpis.json) sees them."""
+def _promises(req: pd.DataFrame, rules: PromiseRules, stops: pd.DataFrame) -> list[Finding]:
+    """Promises broken by traffic, as :func:`judge` (and so kpis.json) sees them; a detour
+    says whether the ride was shared (see :func:`_shared`)."""
     j = judge(req, rules)
     out: list[Finding] = []
     tol = f"+{rules.tolerance:g} s tolerance"
@@ -257,17 +272,34 @@ def _promises(req: pd.DataFrame, rules: PromiseRules) -> list[Finding]:
                 Check.LOST_VEHICLE, f"request {r.id}: vehicle {r.vehicle} vanished from SUMO ({where})", r.id
             )
         )
-    for r in j.picked[j.detour_over].itertuples(index=False):
+    over = j.picked[j.detour_over]
+    by_vehicle = {
+        vid: vs["arrival"].to_numpy()
+        for vid, vs in stops[stops["vehicle"].isin(over["vehicle"])].groupby("vehicle")
+    }
+    for r in over.itertuples(index=False):
         limit = rules.max_ride(r.direct_time)
+        shared = _shared(by_vehicle.get(r.vehicle), r.pickup_time, r.dropoff_time)
         out.append(
             Finding(
                 Check.DETOUR_OVER,
                 f"request {r.id} rode {r.in_vehicle_time:.1f} s > limit {limit:.1f} s "
-                f"(detour {r.detour_ratio:.3f} > {rules.max_detour:g}, {tol})",
+                f"(detour {r.detour_ratio:.3f} > {rules.max_detour:g}, {tol}"
+                + ("" if shared else "; rode alone")
+                + ")",
                 r.id,
+                shared=shared,
             )
         )
     return out
+
+
+def _shared(arrivals: np.ndarray | None, pickup: float, dropoff: float) -> bool:
+    """Whether the vehicle arrived at any stop strictly between a ride's pick-up and
+    drop-off (``arrivals``: all its stops' arrival times; its own two stops are at the ends)."""
+    if arrivals is None:
+        return False
+    return bool(((arrivals > pickup) & (arrivals < dropoff)).any())
 
 
 def _stop_log(req: pd.DataFrame, stops: pd.DataFrame, capacity: int) -> list[Finding]:
