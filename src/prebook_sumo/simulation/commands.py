@@ -62,7 +62,7 @@ def divertible_state(veh: Vehicle, t: float, session: SumoSession, network: Sumo
     length = network.edge_length(st.road)
     ahead = min(st.lane_position + st.speed**2 / (2 * DECEL) + BRAKE_MARGIN, length)
     braking_for = _braking_for(veh, st.road, st.lane_position, ahead)
-    if braking_for is not None:
+    if braking_for is not None and not session.passes_again(veh.id, st.road):
         # the point it could divert at lies beyond its own stop: seen from there the stop
         # is a loop around the block away, but SUMO is already braking for it
         eta = t + network.time_on_edge(st.road, max(0.0, braking_for.offset - st.lane_position), t)
@@ -73,8 +73,9 @@ def divertible_state(veh: Vehicle, t: float, session: SumoSession, network: Sumo
 
 def _braking_for(veh: Vehicle, road: str, lane_position: float, ahead: float) -> Position | None:
     """The stop SUMO was given (``veh.target``) if it lies on ``road`` between the vehicle
-    and ``ahead``, the first point it could brake for a new stop: the vehicle reaches it
-    whatever the next plan says (measured on the demo: ~1 vehicle-hour in 2 has a batch where
+    and ``ahead``, the first point it could brake for a new stop (unless the route passes
+    ``road`` again, where SUMO may have placed the stop): the vehicle reaches it whatever
+    the next plan says (measured on the demo: ~1 vehicle-hour in 2 has a batch where
     this happens, and planning from ``ahead`` made its next stop look ~60 s away)."""
     target = veh.target
     if target is None or target.position.edge != road:
@@ -97,7 +98,12 @@ def push_plan(veh: Vehicle, start: Position, session: SumoSession, network: Sumo
     nxt = groups(veh.queue)[:1]
     stops, position = (tuple(nxt[0]), nxt[0][0].position) if nxt else ((), start)
     leave_by = veh.target.leave_by if veh.target is not None else None
-    if veh.target is not None and st.road == position.edge and position == veh.target.position == start:
+    if (
+        veh.target is not None
+        and st.road == position.edge
+        and position == veh.target.position == start
+        and not session.passes_again(veh.id, st.road)
+    ):
         # braking for this very stop (see divertible_state): SUMO keeps its route and stop;
         # replacing the stop now could be refused as too close to brake for
         veh.target = Leg(stops, position, leave_by)

@@ -343,6 +343,12 @@ class SumoSession(SumoProcess):
         """End the stop the vehicle is at."""
         self.api.vehicle.resume(vid)
 
+    def passes_again(self, vid: str, edge: str) -> bool:
+        """Whether the vehicle's route comes back to ``edge`` after the edge it is on (a
+        loop around the block): SUMO may then hold a stop on ``edge`` for the later pass."""
+        v = self.api.vehicle
+        return edge in v.getRoute(vid)[int(v.getRouteIndex(vid)) + 1 :]
+
     def apply_plan(self, vid: str, route: list[str], stops: list[StopPlacement]) -> None:
         """Replace the vehicle's route and pending stops. Raises SimulationError with
         SUMO's message if SUMO refuses (the caller re-plans, e.g. around the block)."""
