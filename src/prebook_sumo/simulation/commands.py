@@ -75,8 +75,8 @@ def _braking_for(veh: Vehicle, road: str, lane_position: float, ahead: float) ->
     """The stop SUMO was given (``veh.target``) if it lies on ``road`` between the vehicle
     and ``ahead``, the first point it could brake for a new stop (unless the route passes
     ``road`` again, where SUMO may have placed the stop): the vehicle reaches it whatever
-    the next plan says (measured on the demo: ~1 vehicle-hour in 2 has a batch where
-    this happens, and planning from ``ahead`` made its next stop look ~60 s away)."""
+    the next plan says (measured on the demo: 9 batches in 11 vehicle-hours met a vehicle
+    like this, and planning from ``ahead`` made its next stop look ~60 s away)."""
     target = veh.target
     if target is None or target.position.edge != road:
         return None
