@@ -26,7 +26,7 @@ from prebook_sumo.planning.kernel import (
     order_search_many,
     order_search_sel,
 )
-from prebook_sumo.planning.schedule import TIME_EPS, Evaluation, Schedule, evaluate, stops_for
+from prebook_sumo.planning.schedule import TIME_EPS, Evaluation, Schedule, stops_for
 
 Reference = Callable[
     [VehicleState, Schedule, Sequence[TripSpec], Mapping[RequestId, TripSpec], NetworkOracle, ServiceParams],
@@ -109,7 +109,7 @@ def compiled_search(
     """``_OrderSearch(vehicle, stops, ...).run(bound)`` (see
     :mod:`prebook_sumo.planning.best_order`) done by the compiled kernel: the best order
     (stop indices), ``None`` if none beats ``bound``."""
-    _, out = order_search(*_stop_table(vehicle, stops, trips, params, legs), bound)
+    _, out, _, _ = order_search(*_stop_table(vehicle, stops, trips, params, legs), bound)
     return _order_of(out)
 
 
@@ -171,30 +171,39 @@ class VehicleSearch:
             for row, k in enumerate(small):
                 table[row, : len(sels[k])] = sels[k]
                 lens[row] = len(sels[k])
-            outs = order_search_many(table, lens, *self.args).tolist()
+            found, sums = order_search_many(table, lens, *self.args)
+            outs, sums_ = found.tolist(), sums.tolist()
             for row, k in enumerate(small):
                 out = outs[row]
                 if out[0] >= 0:
-                    results[k] = self._checked([sels[k][j] for j in out[1 : 1 + out[0]]])
+                    results[k] = self._result([sels[k][j] for j in out[1 : 1 + out[0]]], *sums_[row])
         for k, sel in enumerate(sels):
             if len(sel) > MAX_STOPS:
                 results[k] = self.best(adds[k])
         return results
 
-    def _checked(self, rows: Sequence[int]) -> tuple[Schedule, Evaluation]:
+    def _result(
+        self, rows: Sequence[int], cost: float, dist: float, end: float
+    ) -> tuple[Schedule, Evaluation]:
+        """The schedule of stop rows ``rows`` and its :func:`evaluate` result, made from
+        the kernel's sums: the kernel adds the same terms in the same order as
+        ``evaluate``, so this is its result bit for bit (``tests/test_kernel.py`` and
+        ``tests/test_recorded_batches.py`` compare whole pools with the Python search's,
+        whose evaluations are ``evaluate``'s) without walking the schedule again: that
+        second walk was a sixth of the bundle building."""
         schedule = tuple(self.stops[j] for j in rows)
-        ev = evaluate(self.vehicle, schedule, self.trips, self.oracle, self.params)
-        if not ev.feasible:  # the search mirrors evaluate; a mismatch is a bug
-            raise AssertionError(f"best_schedule found an order evaluate rejects: {ev.reason}")
-        return schedule, ev
+        served = tuple(s.request_id for s in schedule if s.kind is StopKind.DROPOFF)
+        position = schedule[-1].position if schedule else self.vehicle.position
+        objective = cost - self.params.penalty * len(served)
+        return schedule, Evaluation(True, "", objective, dist, end, position, (), served)
 
     def best(self, add: Sequence[TripSpec]) -> tuple[Schedule, Evaluation] | None:
         sel = self.fixed_sel + [k for t in add for k in (self.slot[t.id], self.slot[t.id] + 1)]
         if len(sel) > MAX_STOPS:
             v, f, t, o, p = self.vehicle, self.fixed, self.trips, self.oracle, self.params
             return self.reference(v, f, add, t, o, p)
-        _, out = order_search_sel(np.array(sel, dtype=np.int64), *self.args, math.inf)
+        cost, out, dist, end = order_search_sel(np.array(sel, dtype=np.int64), *self.args, math.inf)
         found = _order_of(out)
         if found is None:
             return None
-        return self._checked([sel[k] for k in found])
+        return self._result([sel[k] for k in found], cost, dist, end)

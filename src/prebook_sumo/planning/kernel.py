@@ -114,9 +114,13 @@ def order_search(
     vpos: int,
     vtime: float,
     bound: float,
-) -> tuple[float, np.ndarray]:
+) -> tuple[float, np.ndarray, float, float]:
     """``_OrderSearch.run(bound)`` for a real vehicle: returns (best cost, [length,
-    order...]); length -1 if no order is cheaper than ``bound``. ``ride[r]``: pick-up time
+    order...], its distance, its end time); length -1 if no order is cheaper than
+    ``bound``. The distance and the end time (the last stop's departure, the vehicle's
+    time if there are no stops) are summed as :func:`~prebook_sumo.planning.schedule.evaluate`
+    sums them, so with the cost they make its result bit for bit (cost = c_dis·distance +
+    c_vot·lateness, the objective less ``P`` per drop-off). ``ride[r]``: pick-up time
     of request ``r`` if on board at the start, else NaN (changed in place and restored).
     ``latest`` / ``max_ride`` include ``eps``.
 
@@ -129,12 +133,14 @@ def order_search(
     n = spos.shape[0]
     best_cost = bound
     best_order = np.full(n + 1, -1, dtype=np.int64)
+    best_dist = 0.0
+    best_end = vtime
     n_on = 0
     for r in range(ride.shape[0]):
         if not np.isnan(ride[r]):
             n_on += 1
     if n_on > capacity:
-        return best_cost, best_order
+        return best_cost, best_order, best_dist, best_end
     depth_max = n + 1
     f_pos = np.empty(depth_max, dtype=np.int64)
     f_t = np.empty(depth_max)
@@ -179,6 +185,8 @@ def order_search(
                         cost = c_dis * dist + c_vot * late
                         if cost < best_cost:
                             best_cost = cost
+                            best_dist = dist
+                            best_end = t
                             best_order[0] = d
                             for k in range(d):
                                 best_order[k + 1] = order[k]
@@ -269,7 +277,7 @@ def order_search(
         set_difference(f_tab[d], f_state[d], i, f_tab[d + 1], f_state[d + 1])
         d += 1
         entering = True
-    return best_cost, best_order
+    return best_cost, best_order, best_dist, best_end
 
 
 @njit(cache=True)
@@ -297,7 +305,7 @@ def order_search_sel(
     vpos: int,
     vtime: float,
     bound: float,
-) -> tuple[float, np.ndarray]:
+) -> tuple[float, np.ndarray, float, float]:
     """:func:`order_search` over the stops ``sel`` (in that order) of a vehicle-wide
     stop table: one table per vehicle and batch, one small index array per bundle."""
     return order_search(
@@ -332,19 +340,24 @@ def order_search_many(
     eps: float,
     vpos: int,
     vtime: float,
-) -> np.ndarray:
+) -> tuple[np.ndarray, np.ndarray]:
     """:func:`order_search_sel` (bound: none) for many selections at once, row ``k`` of
     ``sels`` holding ``lens[k]`` stop indices: one call per grade of a vehicle's bundles
     instead of one per bundle (the call itself cost more than most searches). Row ``k``
-    of the result is ``[length, order...]`` as :func:`order_search` returns it."""
+    of the first result is ``[length, order...]`` as :func:`order_search` returns it, of
+    the second (cost, distance, end time)."""
     m = sels.shape[0]
     out = np.full((m, sels.shape[1] + 1), -1, dtype=np.int64)
+    sums = np.zeros((m, 3))
     for k in range(m):
         sel = sels[k, : lens[k]]
-        _, best = order_search(
+        cost, best, dist, end = order_search(
             free, dist_m, fac, overhead, spos[sel], is_pick[sel], srid[sel], t_e[sel], latest[sel],
             max_ride[sel], ride.copy(), has_end, end_pos, end_latest, capacity, boarding, c_dis, c_vot,
             eps, vpos, vtime, np.inf,
         )  # fmt: skip
         out[k, : best.shape[0]] = best
-    return out
+        sums[k, 0] = cost
+        sums[k, 1] = dist
+        sums[k, 2] = end
+    return out, sums
