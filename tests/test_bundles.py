@@ -159,10 +159,10 @@ def test_grow_bundles_respects_pair_rule():
     free = grow_bundles(veh, (), add, trips, ORACLE, PARAMS, max_grade=3)
     pair = next(b for b in free if len(b) == 2)
     x, y = sorted(pair)
-    pool = grow_bundles(
-        veh, (), add, trips, ORACLE, PARAMS, max_grade=3, pair_ok=lambda a, b: {a, b} != {x, y}
-    )
+    never = {x: frozenset((y,)), y: frozenset((x,))}
+    pool = grow_bundles(veh, (), add, trips, ORACLE, PARAMS, max_grade=3, unshareable=never)
     assert not any(pair <= b for b in pool)
+    assert {b for b in free if not pair <= b} == set(pool)  # only those go
     assert len(pool) < len(free)
 
 

@@ -56,7 +56,7 @@ from __future__ import annotations
 
 import itertools
 import math
-from collections.abc import Callable, Iterator, Mapping, Sequence
+from collections.abc import Iterator, Mapping, Sequence
 
 from prebook_sumo.model import Position, RequestId, ServiceParams, Stop, StopKind, TripSpec, VehicleState
 from prebook_sumo.network.oracle import NetworkOracle, SumoNetwork
@@ -163,7 +163,7 @@ def grow_bundles(
     *,
     max_grade: int,
     max_bundles: int | None = None,
-    pair_ok: Callable[[RequestId, RequestId], bool] | None = None,
+    unshareable: Mapping[RequestId, frozenset[RequestId]] | None = None,
     start_time: float | None = None,
     exact_max_stops: int = EXACT_MAX_STOPS,
     strict_closure: bool | None = None,
@@ -176,8 +176,9 @@ def grow_bundles(
     if feasible; with ``vehicle=None`` it is the empty schedule). Growth, grade by grade:
 
     * grade 1: each candidate the vehicle can reach before its latest pick-up;
-    * grade N >= 2: ``S | {c}`` for a grade-(N-1) bundle ``S``, only if ``pair_ok(c, x)``
-      for every ``x`` in ``S`` (``None``: all pairs allowed) and - downward closure - every
+    * grade N >= 2: ``S | {c}`` for a grade-(N-1) bundle ``S``, only if no ``x`` in ``S``
+      is in ``unshareable[c]`` (the requests ``c`` may not share a vehicle with; ``None``
+      or a missing key: all allowed) and - downward closure - every
       grade-(N-1) subset is a feasible bundle (only the one it grows from if a pick-up may
       wait, see the module docstring).
 
@@ -219,6 +220,7 @@ def grow_bundles(
     alone: frozenset[RequestId] = frozenset() if bounds is None else bounds[0]
     never: Mapping[RequestId, frozenset[RequestId]] = {} if bounds is None else bounds[1]
     order = {rid: k for k, rid in enumerate(by_id)}
+    pair_never: Mapping[RequestId, frozenset[RequestId]] = {} if unshareable is None else unshareable
     fixed_waits = _can_wait(vehicle, fixed, trips)  # then every bundle of this vehicle is lenient
 
     def dfs_sized(bundle: Bundle) -> bool:
@@ -267,6 +269,7 @@ def grow_bundles(
     ids = list(by_id)
     t0 = -math.inf if vehicle is None else vehicle.time
     waiting = {r for r, t in by_id.items() if t.earliest_pickup > t0}
+    c_waits = [c in waiting for c in ids]
 
     def subs_of(bundle: Bundle, sub: Bundle) -> list[Bundle]:
         """The sub-bundles ``bundle`` may be grown from, ``sub`` (the one it was found
@@ -283,7 +286,7 @@ def grow_bundles(
             sub_waits = fixed_waits or not waiting.isdisjoint(sub)
             top = max(order[r] for r in sub)
             for k, c in enumerate(ids):
-                lenient = (sub_waits or c in waiting) if strict_closure is None else not strict_closure
+                lenient = (sub_waits or c_waits[k]) if strict_closure is None else not strict_closure
                 # strict closure grows each bundle once, from the sub-bundle without its last element
                 if c in sub or (k < top and not lenient):
                     continue
@@ -292,7 +295,7 @@ def grow_bundles(
                     continue
                 if c in never and not never[c].isdisjoint(sub):
                     continue
-                if pair_ok is not None and not all(pair_ok(c, x) for x in sub):
+                if c in pair_never and not pair_never[c].isdisjoint(sub):
                     continue
                 if not lenient and not all(bundle - {x} in pool for x in sub):
                     continue

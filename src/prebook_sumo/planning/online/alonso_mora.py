@@ -214,11 +214,7 @@ class AlonsoMoraAssigner:
             for r in sorted(batch.accepted | batch.new)
             if problem.trips[r].earliest_pickup <= now
         ]
-        settled_ids = {t.id for t in settled}
-        pairs = shareable_pairs(settled, oracle, params, start_time=now)
-
-        def pair_ok(a: RequestId, b: RequestId) -> bool:
-            return a not in settled_ids or b not in settled_ids or frozenset((a, b)) in pairs
+        unshareable = _unshareable(settled, shareable_pairs(settled, oracle, params, start_time=now))
 
         columns: list[Column] = []
         schedules: list[Schedule] = []
@@ -233,7 +229,7 @@ class AlonsoMoraAssigner:
                 params,
                 max_grade=cfg.max_grade,
                 max_bundles=cfg.max_bundles_per_vehicle,
-                pair_ok=pair_ok,
+                unshareable=unshareable,
                 exact_max_stops=self.exact_max_stops,
                 legs=legs,
             )
@@ -263,6 +259,21 @@ class AlonsoMoraAssigner:
         )
         self.last_model = model
         return model, tuple(schedules)
+
+
+def _unshareable(
+    settled: list[TripSpec], pairs: set[frozenset[RequestId]]
+) -> dict[RequestId, frozenset[RequestId]]:
+    """Per settled request the other settled ones it forms no shareable pair with (rule
+    (b)); requests not settled are unrestricted. A set per request, so a bundle's test is
+    one ``isdisjoint`` instead of a pair look-up per member."""
+    partners: dict[RequestId, set[RequestId]] = {t.id: set() for t in settled}
+    for pair in pairs:
+        a, b = pair
+        partners[a].add(b)
+        partners[b].add(a)
+    ids = frozenset(partners)
+    return {r: ids - mates - {r} for r, mates in partners.items()}
 
 
 def _batch_legs(problem: OnlineProblem, oracle: NetworkOracle) -> BatchLegs | None:
