@@ -42,6 +42,11 @@ def main() -> None:
     ap.add_argument("--output", type=Path, default=None, help="run folder (default: a temporary one)")
     ap.add_argument("--record", type=Path, default=None, help="dump every batch's inputs to this file")
     ap.add_argument("--record-vehicles", type=int, default=2, help="vehicles kept per recorded batch")
+    ap.add_argument(
+        "--record-all",
+        action="store_true",
+        help="record whole batches (every vehicle and new request, every batch) for bench_build.py",
+    )
     args = ap.parse_args()
     overrides = ["output.progress=false", *args.overrides]
     cfg = load_config(args.config, overrides)
@@ -58,7 +63,11 @@ def main() -> None:
         setup = time.perf_counter() - t0
         recorder = None
         if args.record is not None:
-            recorder = BatchRecorder(sim.network, sim.params, args.record_vehicles)
+            if args.record_all:
+                big = 10**9
+                recorder = BatchRecorder(sim.network, sim.params, big, big, big, big)
+            else:
+                recorder = BatchRecorder(sim.network, sim.params, args.record_vehicles)
             sim.operator.record = recorder
         sim.run(None if args.stop_after is None else cfg.simulation.start + 3600 * args.stop_after)
         result = sim.finish()

@@ -13,9 +13,9 @@ offline FBO planner (vehicle-independent request bundles). Three public function
 :class:`MemoOracle` memoises oracle answers for one planning batch (the searches ask the
 same legs many times).
 
-Feasibility and objective are those of :func:`prebook_sumo.planning.schedule.evaluate`; every
-schedule returned here has been re-checked by it, and the returned ``Evaluation`` is its
-answer.
+Feasibility and objective are those of :func:`prebook_sumo.planning.schedule.evaluate`; the
+returned ``Evaluation`` is its answer (on the compiled path made from the kernel's own sums,
+which add the same terms in the same order).
 
 **Vehicle-independent bundles** (``vehicle=None``): the schedule is performed by a
 *virtual vehicle* standing at the schedule's first stop (which must be a pick-up) at
@@ -39,7 +39,7 @@ bounds slightly optimistic or pessimistic). Under them:
   future), removing stops can turn a ride too long (the vehicle arrives early and waits
   with passengers on board), so for such bundles :func:`grow_bundles` only asks for *one*
   feasible sub-bundle (it is grown from it), and :func:`shareable_pairs` /
-  ``pair_ok`` are not applied to such pairs by the online assigner. A bundle none of
+  ``unshareable`` are not applied to such pairs by the online assigner. A bundle none of
   whose sub-bundles is feasible is still missed then (the brute-force tests with pinned
   future pre-bookings have not met one).
 * Above ``exact_max_stops`` stops a bundle's schedule is the best insertion of the new
@@ -54,6 +54,7 @@ searches of a grade run in chunks of :data:`SEARCH_CHUNK` per compiled call.
 
 from __future__ import annotations
 
+import bisect
 import itertools
 import math
 from collections.abc import Iterator, Mapping, Sequence
@@ -253,6 +254,7 @@ def grow_bundles(
             pool[bundle] = result
 
     level: list[Bundle] = []
+    rank: dict[Bundle, tuple[int, ...]] = {}  # a bundle's candidate positions, ascending
     for trip in candidates:
         if len(pool) >= cap or max_grade < 1:
             break
@@ -266,6 +268,7 @@ def grow_bundles(
         add_one(single, [frozenset()])
         if single in pool:
             level.append(single)
+            rank[single] = (order[trip.id],)
     ids = list(by_id)
     t0 = -math.inf if vehicle is None else vehicle.time
     waiting = {r for r, t in by_id.items() if t.earliest_pickup > t0}
@@ -277,14 +280,15 @@ def grow_bundles(
         equally good insertions wins, and a set of ids iterates in per-process hash order."""
         return [sub, *(bundle - {x} for x in sorted(sub, key=order.__getitem__))]
 
-    def tries(level: list[Bundle]) -> Iterator[tuple[Bundle, Bundle]]:
+    def tries(level: list[Bundle]) -> Iterator[tuple[Bundle, Bundle, tuple[int, ...]]]:
         """The next grade's bundles to search, in order, each with the sub-bundle it was
         found from (only insertion above ``exact_max_stops`` needs the others, so they are
-        made there). Depends only on the previous grade's pool, not on this one's."""
+        made there) and its candidates' positions in ``candidates``, ascending. Depends
+        only on the previous grade's pool, not on this one's."""
         seen: set[Bundle] = set()
         for sub in level:
             sub_waits = fixed_waits or not waiting.isdisjoint(sub)
-            top = max(order[r] for r in sub)
+            top = rank[sub][-1]
             for k, c in enumerate(ids):
                 lenient = (sub_waits or c_waits[k]) if strict_closure is None else not strict_closure
                 # strict closure grows each bundle once, from the sub-bundle without its last element
@@ -300,32 +304,33 @@ def grow_bundles(
                 if not lenient and not all(bundle - {x} in pool for x in sub):
                     continue
                 seen.add(bundle)
-                yield bundle, sub
+                r = rank[sub]
+                at = bisect.bisect(r, k)
+                yield bundle, sub, (*r[:at], k, *r[at:])
 
-    for _grade in range(2, max_grade + 1):
+    for grade in range(2, max_grade + 1):
         nxt: list[Bundle] = []
         todo = tries(level)
+        # one grade's bundles are all of one size: searched exactly or all by insertion
+        searched = fast is not None and len(fixed) + 2 * grade <= exact_max_stops
         while len(pool) < cap:
             # the compiled searches of a chunk in one call, results taken in order (the
             # cap may stop the chunk early: the searches beyond it are wasted, not used)
             chunk = list(itertools.islice(todo, 1 if fast is None else SEARCH_CHUNK))
             if not chunk:
                 break
-            found = {}
-            if fast is not None:
-                exact_ones = [b for b, _ in chunk if dfs_sized(b)]
-                adds = [[by_id[r] for r in sorted(b, key=order.__getitem__)] for b in exact_ones]
-                found = dict(zip(exact_ones, fast.best_many(adds), strict=True))
-            for bundle, sub in chunk:
+            found = fast.best_ranked([r for _, _, r in chunk]) if searched and fast is not None else None
+            for n, (bundle, sub, r) in enumerate(chunk):
                 if len(pool) >= cap:
                     break
-                if bundle in found:
-                    result = found[bundle]
+                if found is not None:
+                    result = found[n]
                 else:
                     result = exact(bundle) if dfs_sized(bundle) else inserted(bundle, subs_of(bundle, sub))
                 if result is not None:
                     pool[bundle] = result
                     nxt.append(bundle)
+                    rank[bundle] = r
         if not nxt:
             break
         level = nxt

@@ -138,6 +138,7 @@ class VehicleSearch:
         self.args = _stop_table(vehicle, self.stops, trips, params, legs)
         self.fixed_sel = list(range(len(fixed)))
         self.candidates = tuple(t.id for t in candidates)
+        self.by_rank = tuple(candidates)
         self.metric = legs.metric
         self.fmin = _smallest_factor(legs.factors, self.args)
 
@@ -159,27 +160,42 @@ class VehicleSearch:
         return alone, never
 
     def best_many(self, adds: Sequence[Sequence[TripSpec]]) -> list[tuple[Schedule, Evaluation] | None]:
-        """:meth:`best` of each of ``adds``, the searches in one compiled call."""
-        fixed = self.fixed_sel
-        sels = [fixed + [k for t in add for k in (self.slot[t.id], self.slot[t.id] + 1)] for add in adds]
-        small = [k for k, sel in enumerate(sels) if len(sel) <= MAX_STOPS]
+        """:meth:`best` of each of ``adds``, the searches of each size in one compiled call."""
+        first = len(self.fixed)
+        ranks = [tuple((self.slot[t.id] - first) // 2 for t in add) for add in adds]
         results: list[tuple[Schedule, Evaluation] | None] = [None] * len(adds)
-        if small:
-            width = max(len(sels[k]) for k in small)
-            table = np.zeros((len(small), width), dtype=np.int64)
-            lens = np.empty(len(small), dtype=np.int64)
-            for row, k in enumerate(small):
-                table[row, : len(sels[k])] = sels[k]
-                lens[row] = len(sels[k])
-            found, sums = order_search_many(table, lens, *self.args)
-            outs, sums_ = found.tolist(), sums.tolist()
-            for row, k in enumerate(small):
-                out = outs[row]
-                if out[0] >= 0:
-                    results[k] = self._result([sels[k][j] for j in out[1 : 1 + out[0]]], *sums_[row])
-        for k, sel in enumerate(sels):
-            if len(sel) > MAX_STOPS:
-                results[k] = self.best(adds[k])
+        for size in sorted({len(r) for r in ranks}):
+            ks = [k for k, r in enumerate(ranks) if len(r) == size]
+            for k, result in zip(ks, self.best_ranked([ranks[k] for k in ks]), strict=True):
+                results[k] = result
+        return results
+
+    def best_ranked(self, ranks: Sequence[tuple[int, ...]]) -> list[tuple[Schedule, Evaluation] | None]:
+        """:meth:`best_many` with each bundle given as the positions of its requests among
+        the candidates (in the order the stop table takes them), all of one length: the
+        stop selections are built as
+        one array, not bundle by bundle."""
+        if not ranks:
+            return []
+        nf, g = len(self.fixed), len(ranks[0])
+        if nf + 2 * g > MAX_STOPS:
+            return [self.best([self.by_rank[k] for k in r]) for r in ranks]
+        table = np.empty((len(ranks), nf + 2 * g), dtype=np.int64)
+        table[:, :nf] = np.arange(nf)
+        if g:
+            slots = nf + 2 * np.array(ranks, dtype=np.int64).reshape(len(ranks), g)
+            table[:, nf::2] = slots
+            table[:, nf + 1 :: 2] = slots + 1
+        lens = np.full(len(ranks), nf + 2 * g, dtype=np.int64)
+        found, sums = order_search_many(table, lens, *self.args)
+        rows, sums_ = table.tolist(), sums.tolist()
+        results: list[tuple[Schedule, Evaluation] | None] = []
+        for k, out in enumerate(found.tolist()):
+            if out[0] < 0:
+                results.append(None)
+            else:
+                sel = rows[k]
+                results.append(self._result([sel[j] for j in out[1 : 1 + out[0]]], *sums_[k]))
         return results
 
     def _result(

@@ -91,8 +91,10 @@ class BatchRecorder:
         n_vehicles: int,
         max_batches: int = 60,
         max_positions: int = 40,
+        max_new: int = MAX_NEW,
     ) -> None:
         self.network = network
+        self.max_new = max_new
         self.params = params
         self.n_vehicles = n_vehicles
         self.max_batches = max_batches
@@ -102,7 +104,7 @@ class BatchRecorder:
     def __call__(self, problem: OnlineProblem) -> None:
         if len(self.batches) >= self.max_batches:
             return
-        sub = reduce_problem(problem, self.n_vehicles)
+        sub = reduce_problem(problem, self.n_vehicles, self.max_new)
         if not sub.new and not any(sub.plans.values()):
             return  # nothing to decide: not worth a fixture slot
         positions = _positions(sub)
@@ -124,16 +126,16 @@ class BatchRecorder:
         np.savez_compressed(path, **arrays)
 
 
-def reduce_problem(problem: OnlineProblem, n_vehicles: int) -> OnlineProblem:
+def reduce_problem(problem: OnlineProblem, n_vehicles: int, max_new: int = MAX_NEW) -> OnlineProblem:
     """The batch restricted to its ``n_vehicles`` busiest vehicles (most planned stops and
-    passengers, then id) and its first :data:`MAX_NEW` new requests: still a valid
+    passengers, then id) and its first ``max_new`` new requests: still a valid
     problem (every accepted request of a kept vehicle stays; the others leave with theirs)."""
     busy = sorted(problem.vehicles, key=lambda v: (-len(problem.plans.get(v.id, ())) - len(v.onboard), v.id))
     keep = sorted(busy[:n_vehicles], key=lambda v: v.id)
     ids = {v.id for v in keep}
     plans = {v: p for v, p in problem.plans.items() if v in ids}
     pinned = {v: p for v, p in problem.pinned.items() if v in ids}
-    new = tuple(sorted(problem.new, key=lambda r: (problem.trips[r].earliest_pickup, r))[:MAX_NEW])
+    new = tuple(sorted(problem.new, key=lambda r: (problem.trips[r].earliest_pickup, r))[:max_new])
     named = set(new) | {s.request_id for p in plans.values() for s in p}
     named |= {ob.request_id for v in keep for ob in v.onboard}
     for reqs in pinned.values():
