@@ -25,6 +25,7 @@ from prebook_sumo.planning.schedule import evaluate, make_trip, relaxed_arrivals
 from conftest import DEMO_NET
 from fakes import PARAMS, PlaneOracle, pos
 from test_alonso_mora import random_problem
+from test_bundle_bounds import HourlyPlane, random_waiting_case, search_for
 from test_bundles import random_case
 
 ORACLE = PlaneOracle(speed=10.0)
@@ -66,6 +67,31 @@ def test_grow_bundles_compiled_equals_python(seed):
     want = grow_bundles(veh, fixed, add, trips, ORACLE, PARAMS, max_grade=4)
     got = grow_bundles(veh, fixed, add, trips, ORACLE, PARAMS, max_grade=4, legs=legs)
     same_pool(got, want)
+
+
+def test_grow_bundles_compiled_equals_python_under_every_rule():
+    """The compiled grades (bit masks) follow each closure rule and the bundle cap as the
+    Python generator does: same bundles, same order, same schedules; on pick-ups that
+    wait (lenient closure) and on plain cases, with hourly factors."""
+    big, capped = 0, 0
+    for seed in range(40):
+        rng = random.Random(3000 + seed)
+        oracle = HourlyPlane(rng)
+        if seed % 2:
+            veh, fixed, add, trips = random_waiting_case(rng, oracle, 7 + seed % 3)
+        else:
+            veh, fixed, add, trips = random_case(rng, 5 + seed % 3, seed % 4 == 0, extent=700.0)
+        _, legs = search_for(veh, fixed, add, trips, oracle)
+        for strict in (None, True, False):
+            cap = None if seed % 3 else 4 + seed % 7
+            kw = dict(max_grade=4, strict_closure=strict, max_bundles=cap)
+            want = grow_bundles(veh, fixed, add, trips, oracle, PARAMS, **kw)
+            got = grow_bundles(veh, fixed, add, trips, oracle, PARAMS, legs=legs, **kw)
+            same_pool(got, want)
+            assert list(got) == list(want)  # the pool's order is the order of the ILP's columns
+            big += any(len(b) >= 3 for b in want)
+            capped += cap is not None and len(want) == cap
+    assert big >= 10 and capped >= 3  # the cases grow past pairs and meet the cap
 
 
 def models_equal(problem, oracle, params):

@@ -59,10 +59,13 @@ import itertools
 import math
 from collections.abc import Iterator, Mapping, Sequence
 
+import numpy as np
+
 from prebook_sumo.model import Position, RequestId, ServiceParams, Stop, StopKind, TripSpec, VehicleState
 from prebook_sumo.network.oracle import NetworkOracle, SumoNetwork
 from prebook_sumo.planning.best_order import VIRTUAL_VEHICLE_ID, best_schedule, virtual_vehicle
 from prebook_sumo.planning.compiled import VehicleSearch
+from prebook_sumo.planning.grade_kernel import MAX_CANDIDATES, next_grade
 from prebook_sumo.planning.kernel import BatchLegs
 from prebook_sumo.planning.schedule import TIME_EPS, Evaluation, Schedule, evaluate, insertions, stops_for
 
@@ -255,6 +258,7 @@ def grow_bundles(
 
     level: list[Bundle] = []
     rank: dict[Bundle, tuple[int, ...]] = {}  # a bundle's candidate positions, ascending
+    masks: dict[Bundle, int] = {}  # the same as bits
     for trip in candidates:
         if len(pool) >= cap or max_grade < 1:
             break
@@ -269,10 +273,14 @@ def grow_bundles(
         if single in pool:
             level.append(single)
             rank[single] = (order[trip.id],)
+            masks[single] = 1 << order[trip.id]
     ids = list(by_id)
     t0 = -math.inf if vehicle is None else vehicle.time
     waiting = {r for r, t in by_id.items() if t.earliest_pickup > t0}
     c_waits = [c in waiting for c in ids]
+    waiting_mask = sum(1 << k for k, w in enumerate(c_waits) if w)
+    strict_code = -1 if strict_closure is None else int(strict_closure)
+    grade_rules = (waiting_mask, fixed_waits, strict_code)
 
     def subs_of(bundle: Bundle, sub: Bundle) -> list[Bundle]:
         """The sub-bundles ``bundle`` may be grown from, ``sub`` (the one it was found
@@ -294,12 +302,12 @@ def grow_bundles(
                 # strict closure grows each bundle once, from the sub-bundle without its last element
                 if c in sub or (k < top and not lenient):
                     continue
-                bundle = sub | {c}
-                if lenient and bundle in seen:
-                    continue
                 if c in never and not never[c].isdisjoint(sub):
                     continue
                 if c in pair_never and not pair_never[c].isdisjoint(sub):
+                    continue
+                bundle = sub | {c}
+                if lenient and bundle in seen:
                     continue
                 if not lenient and not all(bundle - {x} in pool for x in sub):
                     continue
@@ -310,9 +318,16 @@ def grow_bundles(
 
     for grade in range(2, max_grade + 1):
         nxt: list[Bundle] = []
-        todo = tries(level)
         # one grade's bundles are all of one size: searched exactly or all by insertion
         searched = fast is not None and len(fixed) + 2 * grade <= exact_max_stops
+        if searched and fast is not None and len(ids) <= MAX_CANDIDATES:
+            rules = (ids, never, pair_never, grade_rules)
+            _grow_compiled(level, grade, rules, rank, masks, fast, pool, cap, nxt)
+            if not nxt:
+                break
+            level = nxt
+            continue
+        todo = tries(level)
         while len(pool) < cap:
             # the compiled searches of a chunk in one call, results taken in order (the
             # cap may stop the chunk early: the searches beyond it are wasted, not used)
@@ -331,10 +346,65 @@ def grow_bundles(
                     pool[bundle] = result
                     nxt.append(bundle)
                     rank[bundle] = r
+                    masks[bundle] = sum(1 << k for k in r)
         if not nxt:
             break
         level = nxt
     return pool
+
+
+def _grow_compiled(
+    level: list[Bundle],
+    grade: int,
+    rules: tuple[
+        list[RequestId],
+        Mapping[RequestId, frozenset[RequestId]],
+        Mapping[RequestId, frozenset[RequestId]],
+        tuple[int, bool, int],
+    ],
+    rank: dict[Bundle, tuple[int, ...]],
+    masks: dict[Bundle, int],
+    fast: VehicleSearch,
+    pool: BundlePool,
+    cap: float,
+    nxt: list[Bundle],
+) -> None:
+    """One grade of :func:`grow_bundles` on its compiled path: the tries made by
+    :func:`~prebook_sumo.planning.grade_kernel.next_grade` (the Python ``tries`` on bit
+    masks, same bundles in the same order), searched in chunks; only the bundles found
+    become ``frozenset`` keys of ``pool`` (appended to ``nxt``, ``rank`` and ``masks``).
+    ``rules``: the candidates' ids, the bounds' and the pair rule's exclusions, and
+    (waiting mask, a fixed stop may wait, closure rule) as :func:`next_grade` takes them."""
+    ids, never, pair_never, (waiting_mask, fixed_waits, strict) = rules
+    where = {r: k for k, r in enumerate(ids)}
+    blocked = np.zeros(len(ids), dtype=np.int64)
+    for k, c in enumerate(ids):
+        m = 0
+        for others in (never.get(c, ()), pair_never.get(c, ())):
+            for x in others:
+                j = where.get(x)
+                if j is not None:
+                    m |= 1 << j
+        blocked[k] = m
+    level_masks = np.array([masks[b] for b in level], dtype=np.int64)
+    tried, ranks = next_grade(
+        level_masks, len(ids), grade, np.int64(waiting_mask), fixed_waits, strict, blocked
+    )
+    for start in range(0, len(tried), SEARCH_CHUNK):
+        if len(pool) >= cap:
+            break
+        part = ranks[start : start + SEARCH_CHUNK]
+        for n, result in enumerate(fast.best_ranked(part)):
+            if result is None:
+                continue
+            if len(pool) >= cap:
+                break
+            row = tuple(part[n].tolist())
+            bundle = frozenset(ids[k] for k in row)
+            pool[bundle] = result
+            nxt.append(bundle)
+            rank[bundle] = row
+            masks[bundle] = int(tried[start + n])
 
 
 # -- shareability ----------------------------------------------------------------------

@@ -170,12 +170,14 @@ class VehicleSearch:
                 results[k] = result
         return results
 
-    def best_ranked(self, ranks: Sequence[tuple[int, ...]]) -> list[tuple[Schedule, Evaluation] | None]:
+    def best_ranked(
+        self, ranks: Sequence[tuple[int, ...]] | np.ndarray
+    ) -> list[tuple[Schedule, Evaluation] | None]:
         """:meth:`best_many` with each bundle given as the positions of its requests among
-        the candidates (in the order the stop table takes them), all of one length: the
-        stop selections are built as
-        one array, not bundle by bundle."""
-        if not ranks:
+        the candidates (in the order the stop table takes them), all of one length (a
+        list of tuples or a 2-d array): the stop selections are built as one array, not
+        bundle by bundle."""
+        if len(ranks) == 0:
             return []
         nf, g = len(self.fixed), len(ranks[0])
         if nf + 2 * g > MAX_STOPS:
@@ -188,14 +190,17 @@ class VehicleSearch:
             table[:, nf + 1 :: 2] = slots + 1
         lens = np.full(len(ranks), nf + 2 * g, dtype=np.int64)
         found, sums = order_search_many(table, lens, *self.args)
-        rows, sums_ = table.tolist(), sums.tolist()
-        results: list[tuple[Schedule, Evaluation] | None] = []
-        for k, out in enumerate(found.tolist()):
-            if out[0] < 0:
-                results.append(None)
-            else:
-                sel = rows[k]
-                results.append(self._result([sel[j] for j in out[1 : 1 + out[0]]], *sums_[k]))
+        results: list[tuple[Schedule, Evaluation] | None] = [None] * len(ranks)
+        hits = np.flatnonzero(found[:, 0] >= 0)  # most searches find nothing: skip their rows
+        width = nf + 2 * g
+        for k, sel, out, sum_ in zip(
+            hits.tolist(),
+            table[hits].tolist(),
+            found[hits, 1 : 1 + width].tolist(),
+            sums[hits].tolist(),
+            strict=True,
+        ):
+            results[k] = self._result([sel[j] for j in out], *sum_)
         return results
 
     def _result(
