@@ -134,6 +134,7 @@ class VehicleSearch:
         self.reference = reference
         self.vehicle, self.fixed, self.trips, self.oracle, self.params = vehicle, fixed, trips, oracle, params
         self.stops = [*fixed, *(s for t in candidates for s in stops_for(t))]
+        self.drop_of = [s.request_id if s.kind is StopKind.DROPOFF else None for s in self.stops]
         self.slot = {t.id: len(fixed) + 2 * k for k, t in enumerate(candidates)}
         self.args = _stop_table(vehicle, self.stops, trips, params, legs)
         self.fixed_sel = list(range(len(fixed)))
@@ -212,8 +213,9 @@ class VehicleSearch:
         ``tests/test_recorded_batches.py`` compare whole pools with the Python search's,
         whose evaluations are ``evaluate``'s) without walking the schedule again: that
         second walk was a sixth of the bundle building."""
-        schedule = tuple(self.stops[j] for j in rows)
-        served = tuple(s.request_id for s in schedule if s.kind is StopKind.DROPOFF)
+        stops, drop_of = self.stops, self.drop_of
+        schedule = tuple(stops[j] for j in rows)
+        served = tuple(drop_of[j] for j in rows if drop_of[j] is not None)
         position = schedule[-1].position if schedule else self.vehicle.position
         objective = cost - self.params.penalty * len(served)
         return schedule, Evaluation(True, "", objective, dist, end, position, (), served)
