@@ -156,3 +156,29 @@ def test_no_bounds_when_times_are_a_quantile():
     search, legs = search_for(veh, fixed, add, trips, oracle)
     assert not legs.metric
     assert search.ruled_out() is None
+
+
+@pytest.mark.parametrize("hourly", [False, True])
+def test_a_bundle_the_relaxed_test_rules_out_has_no_feasible_superset(hourly):
+    """What lets grow_bundles skip the next grade's searches: every bundle of one or two
+    candidates the relaxed test proves infeasible has no feasible bundle above it (up to
+    four candidates, searched exactly); and the test does prove some (not vacuous)."""
+    proven = 0
+    for seed in range(25):
+        rng = random.Random(500 + seed)
+        oracle = HourlyPlane(rng) if hourly else PlaneOracle(speed=10.0)
+        veh, fixed, add, trips = random_waiting_case(rng, oracle, 6)
+        search, _ = search_for(veh, fixed, add, trips, oracle)
+        for size in (1, 2):
+            subsets = list(itertools.combinations(range(len(add)), size))
+            out = search.relaxed_out(np.array(subsets, dtype=np.int64).reshape(len(subsets), size))
+            for sub, gone in zip(subsets, out, strict=True):
+                if not gone:
+                    continue
+                proven += 1
+                others = [k for k in range(len(add)) if k not in sub]
+                for extra in range(0, 3):
+                    for more in itertools.combinations(others, extra):
+                        bundle = sorted((*sub, *more))
+                        assert search.best([add[k] for k in bundle]) is None, (seed, sub, more)
+    assert proven >= 20

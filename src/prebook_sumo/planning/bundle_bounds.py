@@ -36,7 +36,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-__all__ = ["MARGIN", "NODE_BUDGET", "pair_table", "relaxed_feasible"]
+__all__ = ["MARGIN", "NODE_BUDGET", "pair_table", "relaxed_feasible", "relaxed_many"]
 
 MARGIN = 1e-3
 """Seconds a relaxed time must exceed its limit by before a bundle is ruled out."""
@@ -194,3 +194,36 @@ def pair_table(
                 pair[a, b] = ok
                 pair[b, a] = ok
     return single, pair
+
+
+@njit(cache=True)
+def relaxed_many(
+    table: np.ndarray,
+    free: np.ndarray,
+    fmin: float,
+    overhead: float,
+    spos: np.ndarray,
+    is_pick: np.ndarray,
+    srid: np.ndarray,
+    t_e: np.ndarray,
+    latest: np.ndarray,
+    max_ride: np.ndarray,
+    ride: np.ndarray,
+    has_end: bool,
+    end_pos: int,
+    end_latest: float,
+    boarding: float,
+    vpos: int,
+    vtime: float,
+) -> np.ndarray:
+    """:func:`relaxed_feasible` of every row of ``table`` (stop-table rows, one bundle
+    each). The relaxed test is monotone: a bundle that fails it has no feasible superset,
+    which :func:`~prebook_sumo.planning.bundles.grow_bundles` uses to skip the next
+    grade's searches of its supersets."""
+    out = np.empty(table.shape[0], dtype=np.bool_)
+    for k in range(table.shape[0]):
+        out[k] = relaxed_feasible(
+            table[k], free, fmin, overhead, spos, is_pick, srid, t_e, latest, max_ride, ride, has_end,
+            end_pos, end_latest, boarding, vpos, vtime,
+        )  # fmt: skip
+    return out

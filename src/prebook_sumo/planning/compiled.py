@@ -18,7 +18,7 @@ import numpy as np
 
 from prebook_sumo.model import RequestId, ServiceParams, Stop, StopKind, TripSpec, VehicleState
 from prebook_sumo.network.oracle import NetworkOracle
-from prebook_sumo.planning.bundle_bounds import pair_table
+from prebook_sumo.planning.bundle_bounds import pair_table, relaxed_many
 from prebook_sumo.planning.kernel import (
     MAX_STOPS,
     BatchLegs,
@@ -183,12 +183,7 @@ class VehicleSearch:
         nf, g = len(self.fixed), len(ranks[0])
         if nf + 2 * g > MAX_STOPS:
             return [self.best([self.by_rank[k] for k in r]) for r in ranks]
-        table = np.empty((len(ranks), nf + 2 * g), dtype=np.int64)
-        table[:, :nf] = np.arange(nf)
-        if g:
-            slots = nf + 2 * np.array(ranks, dtype=np.int64).reshape(len(ranks), g)
-            table[:, nf::2] = slots
-            table[:, nf + 1 :: 2] = slots + 1
+        table = self._table(ranks)
         lens = np.full(len(ranks), nf + 2 * g, dtype=np.int64)
         found, sums = order_search_many(table, lens, *self.args)
         results: list[tuple[Schedule, Evaluation] | None] = [None] * len(ranks)
@@ -203,6 +198,31 @@ class VehicleSearch:
         ):
             results[k] = self._result([sel[j] for j in out], *sum_)
         return results
+
+    def _table(self, ranks: Sequence[tuple[int, ...]] | np.ndarray) -> np.ndarray:
+        """The stop-table rows of bundles given by their candidates' positions (one
+        length): the fixed stops, then each candidate's pick-up and drop-off."""
+        nf, g = len(self.fixed), len(ranks[0])
+        table = np.empty((len(ranks), nf + 2 * g), dtype=np.int64)
+        table[:, :nf] = np.arange(nf)
+        if g:
+            slots = nf + 2 * np.array(ranks, dtype=np.int64).reshape(len(ranks), g)
+            table[:, nf::2] = slots
+            table[:, nf + 1 :: 2] = slots + 1
+        return table
+
+    def relaxed_out(self, ranks: np.ndarray) -> np.ndarray:
+        """Per bundle (as in :meth:`best_ranked`) whether the relaxed test of
+        :mod:`~prebook_sumo.planning.bundle_bounds` proves it and every superset
+        infeasible; all ``False`` where the legs do not allow the test."""
+        if not self.metric or len(ranks) == 0:
+            return np.zeros(len(ranks), dtype=np.bool_)
+        a = self.args
+        ok = relaxed_many(
+            self._table(ranks), a[0], self.fmin, a[3], a[4], a[5], a[6], a[7], a[8], a[9], a[10],
+            a[11], a[12], a[13], a[15], a[19], a[20],
+        )  # fmt: skip
+        return ~ok
 
     def _result(
         self, rows: Sequence[int], cost: float, dist: float, end: float

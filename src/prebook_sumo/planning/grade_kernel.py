@@ -32,7 +32,8 @@ def next_grade(
     fixed_waits: bool,
     strict: int,
     never: np.ndarray,
-) -> tuple[np.ndarray, np.ndarray]:
+    proven_out: np.ndarray,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The bundles of ``grade`` to search, grown from ``level`` (the masks of the previous
     grade's bundles, in pool order), each as (mask, candidate positions ascending).
 
@@ -42,10 +43,22 @@ def next_grade(
     the candidates ``k`` may not share a bundle with (bounds and pair rule together).
     Lenient bundles are grown from every sub-bundle and kept once (the first time);
     strict ones only from the sub-bundle without their last candidate, and only if every
-    sub-bundle is in ``level``."""
+    sub-bundle is in ``level``.
+
+    ``proven_out``: masks of the previous grade proven infeasible by the monotone relaxed
+    test of :mod:`~prebook_sumo.planning.bundle_bounds`; a try with such a sub-bundle
+    would find no order, so it is not returned but listed in the third result (it is
+    proven infeasible too, for the grade after)."""
     in_level = set()
     for m in level:
         in_level.add(m)
+    out_prev = set()
+    for m in proven_out:
+        out_prev.add(m)
+    gone = set()
+    gone.add(np.int64(0))  # typed; no bundle is empty
+    n_gone = 0
+    lost = np.empty(level.shape[0] * n, dtype=np.int64)
     seen = set()
     seen.add(np.int64(0))  # typed; no bundle is empty
     out = np.empty(level.shape[0] * n, dtype=np.int64)
@@ -77,6 +90,21 @@ def next_grade(
                         break
                 if not closed:
                     continue
+            if len(out_prev) > 0:
+                doomed = False
+                rest = bundle
+                while rest != 0:
+                    low = rest & -rest
+                    rest ^= low
+                    if (bundle ^ low) in out_prev:
+                        doomed = True
+                        break
+                if doomed:
+                    if bundle not in gone:
+                        gone.add(bundle)
+                        lost[n_gone] = bundle
+                        n_gone += 1
+                    continue
             seen.add(bundle)
             out[count] = bundle
             count += 1
@@ -89,4 +117,4 @@ def next_grade(
             if (m >> k) & one:
                 ranks[i, j] = k
                 j += 1
-    return masks, ranks
+    return masks, ranks, lost[:n_gone].copy()
