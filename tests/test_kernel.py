@@ -8,6 +8,7 @@ oracle (hourly factors, leg overhead, same-edge legs).
 from __future__ import annotations
 
 import random
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -152,6 +153,47 @@ def test_compiled_search_on_the_demo_net(hourly_net):
         same_pool(got, want)
         checked += len(want)
     assert checked > 30  # the instances are not all empty
+
+
+def test_reachable_is_the_oracle_arrival_test(hourly_net):
+    """VehicleSearch.reachable (all candidates at once, from the leg matrices) says what
+    ``vehicle.time + travel_time(...)`` against the latest pick-up says, candidate by
+    candidate, also right at the limit and for a pick-up where the vehicle stands."""
+    from prebook_sumo.planning.compiled import VehicleSearch
+    from prebook_sumo.planning.schedule import TIME_EPS
+
+    net = hourly_net
+    rng = random.Random(9)
+    checked = 0
+    outcomes: set[bool] = set()
+    for case in range(20):
+        t0 = 3600.0 * (case % 3) + rng.choice([0.0, 3550.0])
+        edges = [net.edge_ids[rng.randrange(len(net.edge_ids))] for _ in range(9)]
+        veh = VehicleState("v", Position(edges[0], 0.5 * net.edge_length(edges[0])), t0)
+        trips = {}
+        for k in range(4):
+            o = veh.position if k == 0 else Position(edges[1 + 2 * k], 1.0)
+            d = Position(edges[2 + 2 * k], 2.0)
+            if o.edge == d.edge:
+                continue
+            r = Request(f"r{k}", RequestKind.ON_DEMAND, 0.0, t0 + rng.uniform(-400, 100), o, d)
+            trip = make_trip(r, net, PARAMS)
+            if k == 1:  # exactly at the limit
+                arrival = t0 + net.travel_time(veh.position, o, t0)
+                trip = replace(trip, latest_pickup=arrival - TIME_EPS)
+            trips[r.id] = trip
+        add = list(trips.values())
+        legs = legs_for(net, veh, trips)
+        search = VehicleSearch(veh, (), add, trips, net, PARAMS, legs, best_schedule)
+        want = [
+            max(t0 + net.travel_time(veh.position, t.request.origin, t0), t.earliest_pickup)
+            <= t.latest_pickup + TIME_EPS
+            for t in add
+        ]
+        assert search.reachable().tolist() == want
+        checked += len(want)
+        outcomes.update(want)
+    assert checked > 40 and outcomes == {True, False}
 
 
 def test_kernel_is_compiled():

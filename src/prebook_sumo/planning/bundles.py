@@ -259,10 +259,14 @@ def grow_bundles(
     level: list[Bundle] = []
     rank: dict[Bundle, tuple[int, ...]] = {}  # a bundle's candidate positions, ascending
     masks: dict[Bundle, int] = {}  # the same as bits
-    for trip in candidates:
+    in_reach = fast.reachable().tolist() if fast is not None else None
+    for k_trip, trip in enumerate(candidates):
         if len(pool) >= cap or max_grade < 1:
             break
-        if vehicle is not None:
+        if in_reach is not None:
+            if not in_reach[k_trip]:
+                continue
+        elif vehicle is not None:
             reach = vehicle.time + oracle.travel_time(vehicle.position, trip.request.origin, vehicle.time)
             if max(reach, trip.earliest_pickup) > trip.latest_pickup + TIME_EPS:
                 continue

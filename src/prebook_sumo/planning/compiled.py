@@ -143,6 +143,19 @@ class VehicleSearch:
         self.metric = legs.metric
         self.fmin = _smallest_factor(legs.factors, self.args)
 
+    def reachable(self) -> np.ndarray:
+        """Per candidate whether the vehicle, driving straight to its pick-up, arrives
+        by its latest pick-up (``max(arrival, t_e) <= latest + TIME_EPS``), for all
+        candidates at once with the operations of ``vehicle.time +
+        oracle.travel_time(...)`` (0 between equal positions, else free-flow time times
+        the hour's factor plus the leg overhead)."""
+        a, nf = self.args, len(self.fixed)
+        free, fac, overhead, spos, t_e, latest, vpos, vtime = a[0], a[2], a[3], a[4], a[7], a[8], a[19], a[20]
+        picks = spos[nf::2]
+        leg = free[vpos, picks] * fac[int(vtime // 3600) % 24] + overhead
+        arrival = vtime + np.where(picks == vpos, 0.0, leg)
+        return np.maximum(arrival, t_e[nf::2]) <= latest[nf::2]
+
     def ruled_out(self) -> tuple[frozenset[RequestId], dict[RequestId, frozenset[RequestId]]] | None:
         """Candidates that are in no feasible bundle of this vehicle, and per candidate
         the others it can never share a feasible bundle with (the relaxed tests of
