@@ -248,7 +248,7 @@ class VehicleSearch:
         second walk was a sixth of the bundle building."""
         stops, drop_of = self.stops, self.drop_of
         schedule = tuple(stops[j] for j in rows)
-        served = tuple(drop_of[j] for j in rows if drop_of[j] is not None)
+        served = tuple(r for r in (drop_of[j] for j in rows) if r is not None)
         position = schedule[-1].position if schedule else self.vehicle.position
         objective = cost - self.params.penalty * len(served)
         return schedule, Evaluation(True, "", objective, dist, end, position, (), served)
