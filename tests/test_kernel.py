@@ -16,8 +16,9 @@ import pytest
 from prebook_sumo.config import AlonsoMoraConfig
 from prebook_sumo.model import Onboard, Position, Request, RequestKind, Stop, StopKind, VehicleState
 from prebook_sumo.network.oracle import SumoNetwork, TravelTimeFactors
+from prebook_sumo.planning import bundles as bundles_module
 from prebook_sumo.planning import kernel
-from prebook_sumo.planning.bundles import best_schedule, grow_bundles
+from prebook_sumo.planning.bundles import best_schedule, grow_bundles, shareable_pairs
 from prebook_sumo.planning.kernel import BatchLegs
 from prebook_sumo.planning.online.alonso_mora import AlonsoMoraAssigner
 from prebook_sumo.planning.operator import _planned_start
@@ -116,17 +117,25 @@ def hourly_net():
     return SumoNetwork(DEMO_NET, factors, leg_overhead=3.25)
 
 
-def test_leg_matrices_match_the_oracle(hourly_net):
-    """Every matrix entry is the oracle's own answer, bit for bit (incl. same-edge legs)."""
+@pytest.mark.parametrize("stored", [False, True])
+def test_leg_matrices_match_the_oracle(hourly_net, stored, tmp_path):
+    """Every matrix entry is the oracle's own answer, bit for bit (incl. same-edge legs
+    ahead, behind and equal), with rows computed in memory or read from the row store."""
+    net = hourly_net
+    if stored:
+        net = SumoNetwork(DEMO_NET, hourly_net.factors, leg_overhead=3.25)
+        net.use_row_cache(tmp_path)
+        assert net._store is not None
     rng = random.Random(5)
-    edges = [hourly_net.edge_ids[rng.randrange(len(hourly_net.edge_ids))] for _ in range(25)]
-    positions = [Position(e, rng.uniform(0, hourly_net.edge_length(e))) for e in edges]
-    positions += [Position(edges[0], 0.0), Position(edges[0], hourly_net.edge_length(edges[0]))]
-    free, dist = hourly_net.leg_matrices(positions)
+    edges = [net.edge_ids[rng.randrange(len(net.edge_ids))] for _ in range(25)]
+    positions = [Position(e, rng.uniform(0, net.edge_length(e))) for e in edges]
+    positions += [Position(edges[0], 0.0), Position(edges[0], net.edge_length(edges[0]))]
+    positions += [Position(edges[3], x * net.edge_length(edges[3])) for x in (0.9, 0.2, 0.2, 0.6)]
+    free, dist = net.leg_matrices(positions)
     for i, a in enumerate(positions):
         for j, b in enumerate(positions):
-            assert free[i, j] == hourly_net.free_flow_time(a, b)
-            assert dist[i, j] == hourly_net.distance(a, b)
+            assert free[i, j] == net.free_flow_time(a, b)
+            assert dist[i, j] == net.distance(a, b)
 
 
 def test_compiled_search_on_the_demo_net(hourly_net):
@@ -294,3 +303,36 @@ def test_set_layout_matches_the_interpreter():
         n = rng.randint(13, 40)
         removed = rng.sample(range(n), rng.randint(1, n))
         check(n, removed)
+
+
+@pytest.mark.parametrize("start_time", [None, 3590.0, 7000.0])
+def test_pair_reach_table_equals_the_pairwise_test(hourly_net, start_time):
+    """Rule (b)'s cheap pair test from the leg matrices gives each pair's answer of the
+    oracle-based test (across an hour boundary, and for two requests with one origin), so
+    the shareable pairs are the same with and without matrices."""
+    net = hourly_net
+    rng = random.Random(13)
+    edges = list(net.edge_ids)
+    trips = []
+    for k in range(30):
+        o, d = rng.sample(edges, 2)
+        origin = Position(o, rng.uniform(0.0, net.edge_length(o)))
+        if k % 7 == 6:
+            origin = trips[k - 1].request.origin
+        t_e = rng.uniform(1500.0, 4600.0) if start_time != 7000.0 else rng.uniform(5600.0, 7000.0)
+        r = Request(f"r{k:02d}", RequestKind.ON_DEMAND, 0.0, t_e, origin, Position(d, 1.0))
+        trips.append(make_trip(r, net, PARAMS))
+    legs = BatchLegs.build(net, [p for t in trips for p in (t.request.origin, t.request.destination)])
+    starts = {
+        t.id: t.earliest_pickup if start_time is None else max(t.earliest_pickup, start_time) for t in trips
+    }
+    table = bundles_module._reach_table(trips, starts, legs, PARAMS)
+    for i, a in enumerate(trips):
+        for j, b in enumerate(trips):
+            if i != j:
+                assert table[i, j] == bundles_module._pair_reachable(a, b, starts, net, PARAMS), (i, j)
+    assert table.any()
+    if start_time is not None:  # requests waiting since long before it: both orders fail
+        assert not table.all()
+    plain = shareable_pairs(trips, net, PARAMS, start_time=start_time)
+    assert shareable_pairs(trips, net, PARAMS, start_time=start_time, legs=legs) == plain

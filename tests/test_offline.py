@@ -10,7 +10,8 @@ from collections import Counter
 import pytest
 
 from prebook_sumo.config import FboConfig, InsertionConfig
-from prebook_sumo.model import Request, RequestKind, StopKind, VehicleState
+from prebook_sumo.model import Position, Request, RequestKind, StopKind, VehicleState
+from prebook_sumo.network.oracle import SumoNetwork, TravelTimeFactors
 from prebook_sumo.planning.offline.fbo import (
     Edge,
     EndState,
@@ -26,6 +27,7 @@ from prebook_sumo.planning.offline.fbo_graph import EdgeMemo
 from prebook_sumo.planning.offline.insertion import InsertionPlanner, VehiclePlan, fast_best_insertion
 from prebook_sumo.planning.schedule import best_insertion, evaluate, make_trip
 
+from conftest import DEMO_NET
 from fakes import PARAMS, PlaneOracle, pos, random_request, random_vehicle
 
 ORACLE = PlaneOracle(speed=10.0)
@@ -290,6 +292,55 @@ def test_connection_edges_equal_the_double_loop(seed, max_in_edges, start_step, 
     expected = reference_edges(states, bundles, ORACLE, PARAMS, max_in_edges)
     assert fast == expected
     assert any(not e.from_vehicle for e in expected) and any(e.from_vehicle for e in expected)
+
+
+@pytest.mark.parametrize("stored", [False, True])
+@pytest.mark.parametrize("start_step", [None, 60.0])
+def test_connection_edges_on_a_sumo_network_equal_the_double_loop(start_step, stored, tmp_path):
+    """On a real net the legs come from compiled rows (LegTargets); the edges, their order
+    and costs are still the double loop's, bit for bit: across an hour boundary, from a
+    tail standing at an origin (a leg of 0 s) and from tails behind an origin on its edge
+    (the way around the block)."""
+    factors = TravelTimeFactors(tuple(1.0 + 0.2 * (h % 5) for h in range(24)))
+    net = SumoNetwork(DEMO_NET, factors, leg_overhead=3.25)
+    if stored:
+        net.use_row_cache(tmp_path)
+    rng = random.Random(11)
+    edges = list(net.edge_ids)
+    trips = []
+    for k in range(16):
+        o, d = rng.sample(edges, 2)
+        request = Request(
+            f"r{k:02d}",
+            RequestKind.PREBOOKED,
+            0.0,
+            rng.uniform(3000.0, 4500.0),
+            Position(o, rng.uniform(0.0, net.edge_length(o))),
+            Position(d, rng.uniform(0.0, net.edge_length(d))),
+        )
+        trips.append(make_trip(request, net, PARAMS))
+    by_id = {t.id: t for t in trips}
+    bundles = [
+        b
+        for j, batch in enumerate(make_batches(trips, 300))
+        for b in batch_bundles(
+            batch, j, by_id, net, PARAMS, max_grade=3, max_bundles=None, start_step=start_step
+        )
+    ]
+    first = trips[0].request.origin
+    states = [
+        EndState(f"v{k}", Position(e, 0.5 * net.edge_length(e)), 2900.0) for k, e in enumerate(edges[:4])
+    ]
+    behind = Position(first.edge, min(first.offset + 0.5, net.edge_length(first.edge)))
+    # "at" stands at r00's origin 1 s before its t_e: only a 0 s leg reaches the t_e node
+    states += [EndState("at", first, trips[0].earliest_pickup - 1.0), EndState("behind", behind, 2950.0)]
+    for cap in (None, 3):
+        fast = connection_edges(states, bundles, net, PARAMS, max_in_edges=cap, prune=start_step is not None)
+        expected = reference_edges(states, bundles, net, PARAMS, cap, prune=start_step is not None)
+        assert fast == expected
+    at_start = {n for n, b in enumerate(bundles) if b.origin == first and b.start == trips[0].earliest_pickup}
+    assert any(e.from_vehicle and e.tail == 4 and e.head in at_start for e in expected)
+    assert any(not e.from_vehicle for e in expected)
 
 
 def test_start_copies_are_feasible_later_starts():

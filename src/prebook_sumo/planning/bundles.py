@@ -432,6 +432,7 @@ def shareable_pairs(
     params: ServiceParams,
     *,
     start_time: float | None = None,
+    legs: BatchLegs | None = None,
 ) -> set[frozenset[RequestId]]:
     """Pairs of requests one vehicle can serve together, vehicle-independently.
 
@@ -441,20 +442,43 @@ def shareable_pairs(
     boarding?) filters pairs before the exact check. For a real vehicle arriving later than
     that start, a pair of requests whose ``t_e`` are both at or before ``start_time`` is
     feasible only if it is shareable (see the module docstring); for later ``t_e`` this is
-    not guaranteed, so callers should not prune such pairs.
+    not guaranteed, so callers should not prune such pairs. With ``legs`` (the batch's
+    matrices, from the same oracle) the cheap test runs on all pairs at once.
     """
     lookup = {t.id: t for t in trips}
     out: set[frozenset[RequestId]] = set()
     starts = {
         t.id: t.earliest_pickup if start_time is None else max(t.earliest_pickup, start_time) for t in trips
     }
+    reach = _reach_table(trips, starts, legs, params) if legs is not None else None
     for i, a in enumerate(trips):
-        for b in trips[i + 1 :]:
-            if not _pair_reachable(a, b, starts, oracle, params):
+        for j in range(i + 1, len(trips)):
+            b = trips[j]
+            if not (reach[i, j] if reach is not None else _pair_reachable(a, b, starts, oracle, params)):
                 continue
             if best_schedule(None, (), (a, b), lookup, oracle, params, start_time=start_time) is not None:
                 out.add(frozenset((a.id, b.id)))
     return out
+
+
+def _reach_table(
+    trips: Sequence[TripSpec], starts: Mapping[RequestId, float], legs: BatchLegs, params: ServiceParams
+) -> np.ndarray | None:
+    """:func:`_pair_reachable` of every pair at once from the batch's leg matrices (the
+    same operations as the oracle: 0 s between equal positions, else free-flow time x the
+    departure hour's factor + overhead); ``None`` if some origin has no index."""
+    index = legs.index
+    if not all(t.request.origin in index for t in trips):
+        return None
+    o = np.array([index[t.request.origin] for t in trips], dtype=np.int64)
+    dep = np.array([starts[trip.id] for trip in trips]) + params.boarding_time
+    hour = (dep // 3600).astype(np.int64) % 24
+    leg = legs.free_time[np.ix_(o, o)] * legs.factors[hour][:, None] + legs.overhead
+    leg[o[:, None] == o[None, :]] = 0.0
+    earliest = np.array([trip.earliest_pickup for trip in trips])
+    latest = np.array([trip.latest_pickup for trip in trips]) + TIME_EPS
+    ok = np.maximum(dep[:, None] + leg, earliest[None, :]) <= latest[None, :]  # [x, y]: x first
+    return ok | ok.T
 
 
 def _pair_reachable(

@@ -16,11 +16,13 @@ no more than planned, so the plan stays feasible and its true objective is at mo
 ILP's. (Hourly factors can break that at an hour boundary; the planner re-evaluates each
 fixed bundle from the vehicle's true state and drops it if it became infeasible.)
 
-**Speed.** :func:`connection_edges` asks the oracle once per (tail, distinct origin)
-instead of once per (tail, bundle) and does the comparisons with numpy; ``memo`` carries
-the answers from one window to the next (consecutive windows share two of three batches
-and most vehicle states). The edges, their order and their costs are those of the plain
-double loop (tested).
+**Speed.** :func:`connection_edges` asks for each tail's legs once per distinct origin
+instead of once per bundle and does the comparisons with numpy. On a
+:class:`~prebook_sumo.network.oracle.SumoNetwork` a tail's legs to all origins are one
+compiled row (:class:`~prebook_sumo.network.leg_matrices.LegTargets`); other oracles are
+asked leg by leg, and ``memo`` carries their answers from one window to the next
+(consecutive windows share two of three batches and most vehicle states). The edges,
+their order and their costs are those of the plain double loop (tested).
 """
 
 from __future__ import annotations
@@ -32,7 +34,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from prebook_sumo.model import Position, RequestId, ServiceParams, TripSpec, VehicleState
-from prebook_sumo.network.oracle import NetworkOracle
+from prebook_sumo.network.leg_matrices import LegTargets
+from prebook_sumo.network.oracle import NetworkOracle, SumoNetwork
 from prebook_sumo.planning.best_order import VIRTUAL_VEHICLE_ID
 from prebook_sumo.planning.bundles import grow_bundles
 from prebook_sumo.planning.offline.common import sort_key
@@ -176,12 +179,25 @@ def connection_edges(
     np.maximum.at(latest_at, o_of, start)
     phi = np.array([b.objective for b in bundles])
 
+    net = oracle if isinstance(oracle, SumoNetwork) else None
+    legs_to = LegTargets(net, origins) if net is not None else None
+
     def arrivals(pos: Position, t: float) -> tuple[np.ndarray, np.ndarray]:
         """Arrival time and distance from ``pos`` (free at ``t``) to each origin that some
         bundle there could still use (``inf`` for the others)."""
+        live = latest_at >= t
+        if net is not None and legs_to is not None:
+            # one compiled row instead of a look-up per origin; the same operations as
+            # SumoNetwork.travel_time (0 to the own position, else free x factor + overhead)
+            free, to = legs_to.rows([pos])
+            leg = free[0] * net.factors.at(t) + net.leg_overhead
+            own = origin_index.get(pos)
+            if own is not None:
+                leg[own] = 0.0
+            return np.where(live, t + leg, math.inf), np.where(live, to[0], 0.0)
         arr = np.full(len(origins), math.inf)
         dist = np.zeros(len(origins))
-        for u in np.nonzero(latest_at >= t)[0]:
+        for u in np.nonzero(live)[0]:
             o = origins[u]
             key = (pos, t, o)
             a = memo.arrival.get(key)

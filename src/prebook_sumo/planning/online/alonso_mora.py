@@ -214,7 +214,8 @@ class AlonsoMoraAssigner:
             for r in sorted(batch.accepted | batch.new)
             if problem.trips[r].earliest_pickup <= now
         ]
-        unshareable = _unshareable(settled, shareable_pairs(settled, oracle, params, start_time=now))
+        pairs = shareable_pairs(settled, oracle, params, start_time=now, legs=legs)
+        unshareable = _unshareable(settled, pairs)
 
         columns: list[Column] = []
         schedules: list[Schedule] = []
