@@ -64,7 +64,7 @@ import numpy as np
 from prebook_sumo.model import Position, RequestId, ServiceParams, Stop, StopKind, TripSpec, VehicleState
 from prebook_sumo.network.oracle import NetworkOracle, SumoNetwork
 from prebook_sumo.planning.best_order import VIRTUAL_VEHICLE_ID, best_schedule, virtual_vehicle
-from prebook_sumo.planning.compiled import VehicleSearch
+from prebook_sumo.planning.compiled import VehicleSearch, never_sets
 from prebook_sumo.planning.grade_kernel import MAX_CANDIDATES, next_grade
 from prebook_sumo.planning.kernel import BatchLegs
 from prebook_sumo.planning.schedule import TIME_EPS, Evaluation, Schedule, evaluate, insertions, stops_for
@@ -220,9 +220,9 @@ def grow_bundles(
         pool[frozenset()] = base
     # requests provably in no feasible bundle, alone or with another (bundle_bounds):
     # skipping their searches changes nothing, those searches would find no order
-    bounds = fast.ruled_out() if fast is not None else None
+    bounds = fast.bounds() if fast is not None else None
     alone: frozenset[RequestId] = frozenset() if bounds is None else bounds[0]
-    never: Mapping[RequestId, frozenset[RequestId]] = {} if bounds is None else bounds[1]
+    never_rows = None if bounds is None else bounds[1]
     order = {rid: k for k, rid in enumerate(by_id)}
     pair_never: Mapping[RequestId, frozenset[RequestId]] = {} if unshareable is None else unshareable
     fixed_waits = _can_wait(vehicle, fixed, trips)  # then every bundle of this vehicle is lenient
@@ -292,7 +292,9 @@ def grow_bundles(
         equally good insertions wins, and a set of ids iterates in per-process hash order."""
         return [sub, *(bundle - {x} for x in sorted(sub, key=order.__getitem__))]
 
-    def tries(level: list[Bundle]) -> Iterator[tuple[Bundle, Bundle, tuple[int, ...]]]:
+    def tries(
+        level: list[Bundle], never: Mapping[RequestId, frozenset[RequestId]]
+    ) -> Iterator[tuple[Bundle, Bundle, tuple[int, ...]]]:
         """The next grade's bundles to search, in order, each with the sub-bundle it was
         found from (only insertion above ``exact_max_stops`` needs the others, so they are
         made there) and its candidates' positions in ``candidates``, ascending. Depends
@@ -320,19 +322,28 @@ def grow_bundles(
                 at = bisect.bisect(r, k)
                 yield bundle, sub, (*r[:at], k, *r[at:])
 
+    # the exclusions of both rules: as bit masks for the compiled grades, as sets for the
+    # Python ones (each made once, when a grade first needs it)
+    blocked: np.ndarray | None = None
+    never: Mapping[RequestId, frozenset[RequestId]] | None = None
     proven = np.zeros(0, dtype=np.int64)  # bundles of the last grade no superset of which is feasible
     for grade in range(2, max_grade + 1):
         nxt: list[Bundle] = []
         # one grade's bundles are all of one size: searched exactly or all by insertion
         searched = fast is not None and len(fixed) + 2 * grade <= exact_max_stops
         if searched and fast is not None and len(ids) <= MAX_CANDIDATES:
-            rules = (ids, never, pair_never, grade_rules)
-            proven = _grow_compiled(level, grade, rules, rank, masks, fast, pool, cap, nxt, proven)
+            if blocked is None:
+                blocked = _blocked_masks(ids, never_rows, pair_never)
+            proven = _grow_compiled(
+                level, grade, (ids, blocked, grade_rules), rank, masks, fast, pool, cap, nxt, proven
+            )
             if not nxt:
                 break
             level = nxt
             continue
-        todo = tries(level)
+        if never is None:
+            never = {} if never_rows is None else never_sets(ids, never_rows)
+        todo = tries(level, never)
         while len(pool) < cap:
             # the compiled searches of a chunk in one call, results taken in order (the
             # cap may stop the chunk early: the searches beyond it are wasted, not used)
@@ -358,15 +369,37 @@ def grow_bundles(
     return pool
 
 
+def _blocked_masks(
+    ids: list[RequestId],
+    never: np.ndarray | None,
+    pair_never: Mapping[RequestId, frozenset[RequestId]],
+) -> np.ndarray:
+    """Per candidate (at most :data:`MAX_CANDIDATES`) the bit mask of the candidates it
+    may not be combined with: those the bounds rule out with it (``never``, a
+    :meth:`~prebook_sumo.planning.compiled.VehicleSearch.bounds` matrix) and those it
+    forms no shareable pair with (``pair_never``)."""
+    bits = np.left_shift(np.int64(1), np.arange(len(ids), dtype=np.int64))
+    if never is None:
+        blocked = np.zeros(len(ids), dtype=np.int64)
+    else:
+        blocked = np.bitwise_or.reduce(np.where(never, bits[None, :], np.int64(0)), axis=1)
+    if pair_never:
+        where = {r: k for k, r in enumerate(ids)}
+        present = where.keys()
+        for k, c in enumerate(ids):
+            others = pair_never.get(c)
+            if others:
+                m = int(blocked[k])
+                for x in present & others:
+                    m |= 1 << where[x]
+                blocked[k] = m
+    return blocked
+
+
 def _grow_compiled(
     level: list[Bundle],
     grade: int,
-    rules: tuple[
-        list[RequestId],
-        Mapping[RequestId, frozenset[RequestId]],
-        Mapping[RequestId, frozenset[RequestId]],
-        tuple[int, bool, int],
-    ],
+    rules: tuple[list[RequestId], np.ndarray, tuple[int, bool, int]],
     rank: dict[Bundle, tuple[int, ...]],
     masks: dict[Bundle, int],
     fast: VehicleSearch,
@@ -379,23 +412,14 @@ def _grow_compiled(
     :func:`~prebook_sumo.planning.grade_kernel.next_grade` (the Python ``tries`` on bit
     masks, same bundles in the same order), searched in chunks; only the bundles found
     become ``frozenset`` keys of ``pool`` (appended to ``nxt``, ``rank`` and ``masks``).
-    ``rules``: the candidates' ids, the bounds' and the pair rule's exclusions, and
-    (waiting mask, a fixed stop may wait, closure rule) as :func:`next_grade` takes them.
+    ``rules``: the candidates' ids, both rules' exclusions as bit masks
+    (:func:`_blocked_masks`), and (waiting mask, a fixed stop may wait, closure rule) as
+    :func:`next_grade` takes them.
     ``proven``: the previous grade's bundles proven infeasible with all their supersets
     (the relaxed test of :mod:`~prebook_sumo.planning.bundle_bounds`, monotone where the
     real constraints are not); returns this grade's. On the demo hour at 50 % pre-booked
     this skips 1.06 M of 1.82 M searches, all of which would have found nothing."""
-    ids, never, pair_never, (waiting_mask, fixed_waits, strict) = rules
-    where = {r: k for k, r in enumerate(ids)}
-    blocked = np.zeros(len(ids), dtype=np.int64)
-    for k, c in enumerate(ids):
-        m = 0
-        for others in (never.get(c, ()), pair_never.get(c, ())):
-            for x in others:
-                j = where.get(x)
-                if j is not None:
-                    m |= 1 << j
-        blocked[k] = m
+    ids, blocked, (waiting_mask, fixed_waits, strict) = rules
     level_masks = np.array([masks[b] for b in level], dtype=np.int64)
     tried, ranks, lost = next_grade(
         level_masks, len(ids), grade, np.int64(waiting_mask), fixed_waits, strict, blocked, proven

@@ -156,11 +156,12 @@ class VehicleSearch:
         arrival = vtime + np.where(picks == vpos, 0.0, leg)
         return np.maximum(arrival, t_e[nf::2]) <= latest[nf::2]
 
-    def ruled_out(self) -> tuple[frozenset[RequestId], dict[RequestId, frozenset[RequestId]]] | None:
-        """Candidates that are in no feasible bundle of this vehicle, and per candidate
-        the others it can never share a feasible bundle with (the relaxed tests of
-        :mod:`prebook_sumo.planning.bundle_bounds`); ``None`` if the legs do not allow
-        the tests (times on a quantile)."""
+    def bounds(self) -> tuple[frozenset[RequestId], np.ndarray] | None:
+        """Candidates that are in no feasible bundle of this vehicle, and a matrix whose
+        row ``i`` marks the candidates that candidate ``i`` can never share a feasible
+        bundle with (the relaxed tests of :mod:`prebook_sumo.planning.bundle_bounds`;
+        candidates in the order given); ``None`` if the legs do not allow the tests
+        (times on a quantile)."""
         if not self.metric:
             return None
         a = self.args
@@ -169,9 +170,15 @@ class VehicleSearch:
             a[9], a[10], a[11], a[12], a[13], a[15], a[19], a[20],
         )  # fmt: skip
         ids = self.candidates
-        alone = frozenset(ids[k] for k in np.flatnonzero(~single).tolist())
-        never = {r: frozenset(ids[k] for k in np.flatnonzero(~pair[i]).tolist()) for i, r in enumerate(ids)}
-        return alone, never
+        return frozenset(ids[k] for k in np.flatnonzero(~single).tolist()), ~pair
+
+    def ruled_out(self) -> tuple[frozenset[RequestId], dict[RequestId, frozenset[RequestId]]] | None:
+        """:meth:`bounds` with the matrix as sets: per candidate the others it can never
+        share a feasible bundle with."""
+        out = self.bounds()
+        if out is None:
+            return None
+        return out[0], never_sets(self.candidates, out[1])
 
     def best_many(self, adds: Sequence[Sequence[TripSpec]]) -> list[tuple[Schedule, Evaluation] | None]:
         """:meth:`best` of each of ``adds``, the searches of each size in one compiled call."""
@@ -263,3 +270,8 @@ class VehicleSearch:
         if found is None:
             return None
         return self._result([sel[k] for k in found], cost, dist, end)
+
+
+def never_sets(ids: Sequence[RequestId], never: np.ndarray) -> dict[RequestId, frozenset[RequestId]]:
+    """Rows of a :meth:`VehicleSearch.bounds` matrix as sets of ids."""
+    return {r: frozenset(ids[k] for k in np.flatnonzero(never[i]).tolist()) for i, r in enumerate(ids)}
