@@ -336,3 +336,38 @@ def test_pair_reach_table_equals_the_pairwise_test(hourly_net, start_time):
         assert not table.all()
     plain = shareable_pairs(trips, net, PARAMS, start_time=start_time)
     assert shareable_pairs(trips, net, PARAMS, start_time=start_time, legs=legs) == plain
+
+
+def _smallest_factor_reference(
+    factors, latest, max_ride, ride, srid, is_pick, boarding, vtime, has_end, end_latest
+):
+    """The numpy version the compiled one replaced."""
+    deadline = np.where(np.isnan(ride[srid]), latest + max_ride, ride[srid] + max_ride)
+    t_max = float(np.max(deadline[~is_pick], initial=vtime)) + boarding
+    if has_end:
+        t_max = max(t_max, end_latest)
+    first, last = int(vtime // 3600), int(t_max // 3600)
+    if last - first >= 23:
+        return float(factors.min())
+    return float(min(factors[h % 24] for h in range(first, last + 1)))
+
+
+def test_smallest_factor_equals_the_numpy_version():
+    """Over the hours from the vehicle's time to its last deadline (on board: ride start +
+    max ride; else latest pick-up + max ride), or the end constraint; a day or more: all."""
+    from prebook_sumo.planning.compiled import _smallest_factor_of
+
+    rng = np.random.default_rng(3)
+    factors = rng.uniform(1.0, 3.0, 24)
+    for _ in range(300):
+        n = int(rng.integers(0, 12))
+        vtime = float(rng.uniform(0, 3 * 86400))
+        latest = vtime + rng.uniform(0, 4 * 3600, n)
+        max_ride = rng.uniform(60, 3600, n)
+        ride = np.where(rng.random(n) < 0.3, vtime - rng.uniform(0, 600, n), np.nan)
+        srid = rng.permutation(n).astype(np.int64)
+        is_pick = rng.random(n) < 0.5
+        has_end = bool(rng.random() < 0.3)
+        end_latest = vtime + float(rng.uniform(0, 30 * 3600))
+        args = (factors, latest, max_ride, ride, srid, is_pick, 5.0, vtime, has_end, end_latest)
+        assert _smallest_factor_of(*args) == _smallest_factor_reference(*args)

@@ -15,6 +15,7 @@ from collections.abc import Callable, Mapping, Sequence
 from typing import Any
 
 import numpy as np
+from numba import njit
 
 from prebook_sumo.model import RequestId, ServiceParams, Stop, StopKind, TripSpec, VehicleState
 from prebook_sumo.network.oracle import NetworkOracle
@@ -81,15 +82,47 @@ def _smallest_factor(factors: np.ndarray, args: tuple[Any, ...]) -> float:
     pick-up + max ride, or the ride start + max ride on board) plus a boarding, or the
     end constraint's latest arrival. Over a day or more: the smallest of all."""
     latest, max_ride, ride, srid, is_pick = args[8], args[9], args[10], args[6], args[5]
-    boarding, vtime = args[15], args[20]
-    deadline = np.where(np.isnan(ride[srid]), latest + max_ride, ride[srid] + max_ride)
-    t_max = float(np.max(deadline[~is_pick], initial=vtime)) + boarding
-    if args[11]:
-        t_max = max(t_max, float(args[13]))
+    return _smallest_factor_of(
+        factors, latest, max_ride, ride, srid, is_pick, args[15], args[20], args[11], args[13]
+    )
+
+
+@njit(cache=True)
+def _smallest_factor_of(
+    factors: np.ndarray,
+    latest: np.ndarray,
+    max_ride: np.ndarray,
+    ride: np.ndarray,
+    srid: np.ndarray,
+    is_pick: np.ndarray,
+    boarding: float,
+    vtime: float,
+    has_end: bool,
+    end_latest: float,
+) -> float:
+    """:func:`_smallest_factor` compiled (a handful of small numpy calls per vehicle and
+    batch cost more than the arithmetic)."""
+    t_max = vtime
+    for k in range(latest.shape[0]):
+        if is_pick[k]:
+            continue
+        r = ride[srid[k]]
+        deadline = latest[k] + max_ride[k] if np.isnan(r) else r + max_ride[k]
+        if deadline > t_max or np.isnan(deadline):
+            t_max = deadline
+    t_max += boarding
+    if has_end:
+        t_max = max(t_max, end_latest)
+    if not np.isfinite(t_max):
+        return factors.min()
     first, last = int(vtime // 3600), int(t_max // 3600)
-    if last - first >= 23 or not math.isfinite(t_max):
-        return float(factors.min())
-    return float(min(factors[h % 24] for h in range(first, last + 1)))
+    if last - first >= 23:
+        return factors.min()
+    best = factors[first % 24]
+    for h in range(first + 1, last + 1):
+        if factors[h % 24] < best:
+            best = factors[h % 24]
+    return best
 
 
 def _order_of(out: np.ndarray) -> list[int] | None:
