@@ -88,15 +88,6 @@ class CpSatBackend:
 # -- HiGHS -----------------------------------------------------------------------------
 
 
-FJ_MIN_COLUMNS = 2000
-"""Smallest online ILP on which HiGHS runs its feasibility-jump heuristic. Measured on
-recorded whole batches, one thread (ILP CPU seconds with / without it, the same chosen
-plans in all 163 batches): the demo hour at 50 % pre-booked (68 batches, median 4,968
-columns) 17.9 / 49.6 s, of it 0.34 / 1.06 s below 2,000 columns; a Manhattan base-day hour
-(95 batches, 41-1,857 columns) 2.51 / 1.68 s. Below this size the heuristic costs a third of
-the solve and the root LP finds the optimum anyway."""
-
-
 @dataclass(frozen=True)
 class HighsBackend:
     """HiGHS (highspy) branch-and-cut; gap limits set so the integer optimum is proved."""
@@ -118,8 +109,6 @@ class HighsBackend:
         h.setOptionValue("presolve", "off")
         h.setOptionValue("mip_find_analytic_centre", False)
         n = len(model.columns)
-        # the feasibility-jump heuristic pays off on big models only (see FJ_MIN_COLUMNS)
-        h.setOptionValue("mip_heuristic_run_feasibility_jump", n >= FJ_MIN_COLUMNS)
         # variables: binary columns
         cost = np.array([c.cost for c in model.columns], dtype=np.float64)
         h.addCols(
