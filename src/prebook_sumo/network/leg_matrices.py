@@ -80,6 +80,7 @@ class LegTargets:
             t_rows, d_rows, row_of, col_of = store.time, store.dist, er, ec
         else:
             rows_of = list(dict.fromkeys(er.tolist()))
+            net.warm(rows_of)  # the missing rows in one Dijkstra call, not one call each
             where = {i: k for k, i in enumerate(rows_of)}
             rows = [net._row(i) for i in rows_of]
             t_rows = np.stack([row.time[ec] for row in rows]) if rows else np.empty((0, 0))
