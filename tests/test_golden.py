@@ -113,3 +113,11 @@ def test_demo_outputs_equal_golden_copy(tmp_path: Path, case: str):
     )
     diffs = {name: _equals_copy(tmp_path / case, GOLDEN / name) for name in (case, *ALTERNATES.get(case, ()))}
     assert any(not bad for bad in diffs.values()), f"differs from every golden copy: {diffs}"
+
+
+def test_demo_with_the_python_search_equals_the_golden_copy(tmp_path: Path):
+    """The pure-Python reference search (``operator.alonso_mora.kernel: python``) runs the
+    demo to the same requests, stops and KPIs as the compiled default: the golden copy."""
+    cfg = load_config(DEMO_CONFIG, ["output.progress=false", "operator.alonso_mora.kernel=python"])
+    run(cfg, tmp_path / "python", progress=False)
+    assert _equals_copy(tmp_path / "python", GOLDEN / "demo") == []
