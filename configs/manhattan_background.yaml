@@ -39,10 +39,13 @@ demand:
   file: ../sumo_net/manhattan/requests_day_20k.csv
   prebooking_share: 0.25
 operator:
-  # insertion: live times start near free flow (the correction needs ~30 legs first), and
-  # Alonso-Mora's bundle growth on ~2.5x "faster" vehicles had simulated only 9 minutes
-  # after 9 minutes of wall time; insertion ran the whole peak hour in 5 min (measured)
-  online: insertion
+  # Alonso-Mora again: with live times it once simulated only 9 minutes in 9 minutes of wall
+  # time (bundle growth on ~2.5x "faster" vehicles, rows recomputed leg by leg); since the
+  # speed work the morning peak with live times, coordinated signals and background
+  # (configs/manhattan_traffic.yaml, travel_times=live, 7-8 h plus drain) took 424 s of
+  # wall with Alonso-Mora against 497 s with insertion, 744 vs 730 served (measured Dec 24;
+  # SUMO was 75-89 % of both, online: insertion remains a choice)
+  online: alonso_mora
   prebooking: fbo
   repositioning: true
   alonso_mora:
