@@ -147,3 +147,16 @@ def test_an_empty_table_gives_every_finding_missing() -> None:
     """No runs yet: every row is 'missing cells'."""
     out = findings_table(pd.DataFrame(columns=["run", "status", "seed", "fleet_size"]), seeds=SEEDS)
     assert set(out["verdict"]) == {"missing cells"}
+
+
+def test_above_50_percent_is_judged_at_75_and_at_100_percent_apart() -> None:
+    """A bump at 75 % with 100 % best (what the Manhattan grid shows) reads as two verdicts."""
+    table = _table()
+    full = table["prebooking_share"] == 1.0
+    table.loc[full, "objective_eur"] -= 5000.0  # 100 %: far better than 50 %
+    table.loc[full, "break_even_fare_eur_per_km"] -= 1.0
+    verdicts = _verdicts(table)
+    assert verdicts["objective vs share above 50 % (to 75 %)"] == "reproduced"
+    assert verdicts["objective vs share above 50 %"] == "opposite"
+    assert verdicts["break-even fare vs share above 50 % (to 75 %)"] == "reproduced"
+    assert verdicts["break-even fare vs share above 50 %"] == "opposite"

@@ -104,6 +104,15 @@ SEED_FINDINGS: tuple[SeedFinding, ...] = (
         cells="0 → 50 %, no repositioning",
     ),
     SeedFinding(
+        "objective vs share above 50 % (to 75 %)",
+        "worsens (rises) again above 50 %",
+        "objective_eur",
+        {"prebooking_share": 0.5, **_NO_REPO},
+        {"prebooking_share": 0.75, **_NO_REPO},
+        Direction.UP,
+        cells="50 → 75 %, no repositioning",
+    ),
+    SeedFinding(
         "objective vs share above 50 %",
         "worsens (rises) again above 50 %",
         "objective_eur",
@@ -120,6 +129,15 @@ SEED_FINDINGS: tuple[SeedFinding, ...] = (
         {"prebooking_share": 0.5, **_NO_REPO},
         Direction.DOWN,
         cells="0 → 50 %, no repositioning",
+    ),
+    SeedFinding(
+        "break-even fare vs share above 50 % (to 75 %)",
+        "rises again above 50 %",
+        "break_even_fare_eur_per_km",
+        {"prebooking_share": 0.5, **_NO_REPO},
+        {"prebooking_share": 0.75, **_NO_REPO},
+        Direction.UP,
+        cells="50 → 75 %, no repositioning",
     ),
     SeedFinding(
         "break-even fare vs share above 50 %",
