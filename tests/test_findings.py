@@ -160,3 +160,48 @@ def test_above_50_percent_is_judged_at_75_and_at_100_percent_apart() -> None:
     assert verdicts["objective vs share above 50 %"] == "opposite"
     assert verdicts["break-even fare vs share above 50 % (to 75 %)"] == "reproduced"
     assert verdicts["break-even fare vs share above 50 %"] == "opposite"
+
+
+def _offline(i_objective: float = -900.0, fbo_objective: float = -1000.0) -> pd.DataFrame:
+    rows = []
+    for seed in SEEDS:
+        for planner, obj, secs in (
+            ("I(25)", i_objective, 300.0),
+            ("FBO(20,2)", fbo_objective, 60.0),
+            ("FBO(10,1)", -5000.0, 1.0),  # not the seed's default: never compared
+        ):
+            rows.append(
+                {"seed": seed, "planner": planner, "n_vehicles": 400, "objective": obj, "runtime_s": secs}
+            )
+    return pd.DataFrame(rows)
+
+
+def test_fbo_vs_i_is_judged_on_the_offline_study_when_there_is_one() -> None:
+    """The grid runs FBO only; the offline study's I(25) and FBO(20,2) plans judge FBO vs I."""
+    out = findings_table(_table(), offline=_offline()).set_index("finding")
+    for name in ("FBO vs I: objective", "FBO vs I: computation time"):
+        row = out.loc[name]
+        assert row["verdict"] == "reproduced" and row["request_sets"] == "3 of 3"
+        assert "I(25) → FBO(20,2)" in row["cells"]
+    assert out.loc["FBO vs I: objective", "ours_a"] == -900.0
+    worse = findings_table(_table(), offline=_offline(fbo_objective=-800.0)).set_index("finding")
+    assert worse.loc["FBO vs I: objective", "verdict"] == "opposite"
+    # the other findings are the grid's, unchanged
+    grid = findings_table(_table()).set_index("finding")
+    assert (
+        out.drop(index=list(grid.index[:2]))["verdict"] == grid.drop(index=list(grid.index[:2]))["verdict"]
+    ).all()
+
+
+def test_a_broken_offline_table_in_extra_is_one_clear_error(tmp_path) -> None:
+    """A table without the offline study's columns names the file and the missing columns."""
+    from prebook_sumo.errors import ConfigError
+    from prebook_sumo.studies.report import _offline_table
+
+    assert _offline_table(tmp_path) is None
+    (tmp_path / "extra").mkdir()
+    (tmp_path / "extra" / "offline_study.csv").write_text("seed,planner\n42,I(25)\n")
+    with pytest.raises(ConfigError, match=r"offline_study.csv: .*missing n_vehicles, objective, runtime_s"):
+        _offline_table(tmp_path)
+    _offline().to_csv(tmp_path / "extra" / "offline_study.csv", index=False)
+    assert len(_offline_table(tmp_path)) == 9

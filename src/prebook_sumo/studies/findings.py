@@ -59,6 +59,7 @@ class SeedFinding:
     metric_b: str | None = None
     cells: str = ""  # the two cells in words
     hint: str = ""  # where to look when a grid does not have the cells
+    offline: bool = False  # judged on the offline study's plans when the report has them
 
     def cell(self, which: str) -> dict[str, Any]:
         return {**BASE_CELL, **(self.a if which == "a" else self.b)}
@@ -70,6 +71,8 @@ _OFFLINE_HINT = (
     "a grid without operator.prebooking: [insertion, fbo] has no I cells; the offline study "
     "(tools/offline_study.py, Fig. off_sol) compares the planners"
 )
+OFFLINE_PLANNERS: Mapping[str, str] = {"I(25)": "insertion", "FBO(20,2)": "fbo"}
+"""The offline study's planners that stand for the grid's two methods: the seed's defaults."""
 _NO_REPO = {"repositioning": False}
 _REPO = {"repositioning": True}
 
@@ -83,6 +86,7 @@ SEED_FINDINGS: tuple[SeedFinding, ...] = (
         Direction.DOWN,
         cells="I → FBO, 50 % pre-booked, no repositioning",
         hint=_OFFLINE_HINT,
+        offline=True,
     ),
     SeedFinding(
         "FBO vs I: computation time",
@@ -93,6 +97,7 @@ SEED_FINDINGS: tuple[SeedFinding, ...] = (
         Direction.DOWN,
         cells="I → FBO, 50 % pre-booked, no repositioning",
         hint=_OFFLINE_HINT,
+        offline=True,
     ),
     SeedFinding(
         "objective vs share up to 50 %",
@@ -319,17 +324,40 @@ def middle_fleet(fleets: Sequence[int]) -> int | None:
     return sizes[len(sizes) // 2] if sizes else None
 
 
+def offline_runs(offline: pd.DataFrame) -> pd.DataFrame:
+    """The offline study's table (:mod:`prebook_sumo.studies.offline`: one row per request set
+    and planner) as study-table rows of the seed's two planners (:data:`OFFLINE_PLANNERS`):
+    the plan's objective and the planner's wall time as ``objective_eur`` and
+    ``operator_seconds``."""
+    rows = offline[offline["planner"].isin(list(OFFLINE_PLANNERS))]
+    return pd.DataFrame(
+        {
+            "run": [f"offline {p}, seed {s}" for p, s in zip(rows["planner"], rows["seed"], strict=True)],
+            "status": "done",
+            "seed": rows["seed"].astype(int).to_numpy(),
+            "fleet_size": rows["n_vehicles"].astype(int).to_numpy(),
+            "prebooking_method": rows["planner"].map(OFFLINE_PLANNERS).to_numpy(),
+            "objective_eur": rows["objective"].astype(float).to_numpy(),
+            "operator_seconds": rows["runtime_s"].astype(float).to_numpy(),
+        }
+    )
+
+
 def findings_table(
     runs: pd.DataFrame,
     *,
     seeds: Sequence[int] | None = None,
     fleets: Sequence[int] | None = None,
     findings: Sequence[SeedFinding] = SEED_FINDINGS,
+    offline: pd.DataFrame | None = None,
 ) -> pd.DataFrame:
     """One row per finding (columns :data:`COLUMNS`) from the study table ``runs``.
 
     ``seeds`` are the request sets the study should have (default: those in the table);
     ``fleets`` its fleet sizes (default: those in the table), whose middle is N90.
+    ``offline`` is the offline study's table (Fig. off_sol, same request sets and N90 fleet):
+    when given, the findings marked ``offline`` (FBO vs I) compare its I(25) and FBO(20,2)
+    plans instead of grid cells, since the grid runs FBO only.
     """
     done = runs[runs["status"] == "done"] if len(runs) and "status" in runs else runs.iloc[0:0]
     if seeds is None:
@@ -337,11 +365,27 @@ def findings_table(
     if fleets is None:
         fleets = [int(f) for f in runs["fleet_size"].dropna()] if "fleet_size" in runs and len(runs) else []
     cells = _Cells(done.reset_index(drop=True), middle_fleet(fleets), tuple(seeds))
-    return pd.DataFrame([_judge(f, cells) for f in findings], columns=list(COLUMNS))
+    plans = None if offline is None else _Cells(offline_runs(offline), cells.mid_fleet, cells.seeds)
+    rows = [
+        _judge_offline(f, plans) if f.offline and plans is not None else _judge(f, cells) for f in findings
+    ]
+    return pd.DataFrame(rows, columns=list(COLUMNS))
 
 
-def _judge(f: SeedFinding, cells: _Cells) -> dict[str, Any]:
-    a_cell, b_cell = f.cell("a"), f.cell("b")
+def _judge_offline(f: SeedFinding, plans: _Cells) -> dict[str, Any]:
+    """``f`` on the offline study's plans: only the planner (and the N90 fleet) tell the
+    cells apart; the study ran at one share, without SUMO, so repositioning does not apply."""
+    keep = ("fleet_size", "prebooking_method")
+    a = {k: v for k, v in f.cell("a").items() if k in keep}
+    b = {k: v for k, v in f.cell("b").items() if k in keep}
+    named = {v: k for k, v in OFFLINE_PLANNERS.items()}
+    cells = f"{named[a['prebooking_method']]} → {named[b['prebooking_method']]}, the offline study's plans"
+    plain = SeedFinding(f.name, f.seed, f.metric, a, b, f.expect, f.metric_b, cells, "")
+    return _judge(plain, plans, base=False)
+
+
+def _judge(f: SeedFinding, cells: _Cells, *, base: bool = True) -> dict[str, Any]:
+    a_cell, b_cell = (f.cell("a"), f.cell("b")) if base else (dict(f.a), dict(f.b))
     metric_b = f.metric_b or f.metric
     pairs: dict[int, tuple[float, float]] = {}
     missing: dict[str, list[int]] = {}  # missing cell -> the seeds that miss it

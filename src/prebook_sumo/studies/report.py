@@ -37,6 +37,7 @@ REPORT_FILE = "report.html"
 FINDINGS_FILE = "findings.csv"
 MISSING_FILE = "missing_cells.txt"
 EXTRA_DIR = "extra"
+OFFLINE_STUDY_FILE = "offline_study.csv"  # in extra/: judges FBO vs I (studies.findings)
 FIGURES_DIR = "figures"
 
 # columns of the summary table in the page (the full table is in study_table.csv)
@@ -155,7 +156,7 @@ def make_report(study_dir: Path) -> Report:
     failed_rows = table[table["status"] != "done"] if n else table
     missing = _missing(spec, table)
     (study_dir / MISSING_FILE).write_text("".join(f"{name}\n" for name in missing))
-    findings = _findings(spec, table)
+    findings = _findings(spec, table, _offline_table(study_dir))
     findings.to_csv(study_dir / FINDINGS_FILE, index=False)
 
     title = html.escape(spec.get("name", study_dir.name))
@@ -240,7 +241,26 @@ def _missing(spec: dict, table: pd.DataFrame) -> list[str]:
     return [name for name in expected if name not in done]
 
 
-def _findings(spec: dict, table: pd.DataFrame) -> pd.DataFrame:
-    """The findings table over the study's seeds and, when it has them, its fleet sizes."""
+def _offline_table(study_dir: Path) -> pd.DataFrame | None:
+    """The offline study's table placed (copied or linked) at ``extra/offline_study.csv``."""
+    path = study_dir / EXTRA_DIR / OFFLINE_STUDY_FILE
+    if not path.is_file():
+        return None
+    try:
+        table = pd.read_csv(path)
+    except (OSError, ValueError) as exc:
+        raise ConfigError(f"{path}: not a readable offline-study table ({exc})") from None
+    need = {"seed", "planner", "n_vehicles", "objective", "runtime_s"}
+    if not need <= set(table.columns):
+        raise ConfigError(
+            f"{path}: an offline-study table needs the columns {', '.join(sorted(need))} "
+            f"(tools/offline_study.py writes them); missing {', '.join(sorted(need - set(table.columns)))}"
+        )
+    return table
+
+
+def _findings(spec: dict, table: pd.DataFrame, offline: pd.DataFrame | None = None) -> pd.DataFrame:
+    """The findings table over the study's seeds and, when it has them, its fleet sizes; FBO vs
+    I from the offline study's table when there is one."""
     fleets = spec.get("grid", {}).get("fleet.size")
-    return findings_table(table, seeds=spec.get("seeds"), fleets=fleets)
+    return findings_table(table, seeds=spec.get("seeds"), fleets=fleets, offline=offline)
