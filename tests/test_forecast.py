@@ -244,3 +244,46 @@ def test_count_rule_never_serves_fewer(seed):
     assert result.objective <= plain.objective + 1e-6
     st = planner.last_stats
     assert st.used == "plain" or st.shaped_accepted == len(result.accepted)
+
+
+def test_the_repair_brings_back_what_the_ghosts_displaced():
+    """Where the shaped plan loses a pre-booking the plain plan accepts, the repair (step 4)
+    makes room for it on some instances, so the shaped plan is used; it never loses one that
+    was in, and its plan passes the same checks."""
+    turned = 0
+    for seed in range(8):
+        trips, vehicles = loaded_instance(seed)
+        plain = BASES["insertion"]()(trips, vehicles, ORACLE, PARAMS)
+        without = ForecastPlanner(BASES["insertion"](), ghosts_on_plane(30, seed))
+        without(trips, vehicles, ORACLE, PARAMS)
+        planner = ForecastPlanner(BASES["insertion"](), ghosts_on_plane(30, seed), repair_rounds=200)
+        result = planner(trips, vehicles, ORACLE, PARAMS)
+        check_result(result, trips, vehicles)
+        st, st0 = planner.last_stats, without.last_stats
+        assert plain.accepted <= result.accepted
+        assert st.plain_refused <= st0.plain_refused and st.repaired == st0.plain_refused - st.plain_refused
+        assert (st.repair_rounds > 0) == (st0.plain_refused > 0)
+        turned += st0.used == "plain" and st.used == "shaped"
+    assert turned >= 1
+
+
+def test_a_repair_round_that_serves_fewer_is_rolled_back():
+    """_repair keeps a round only if it serves more of the kept pre-bookings (or as many
+    and more in all): whatever was served before is still served after."""
+    from prebook_sumo.planning.offline.forecast import _repair
+    from prebook_sumo.planning.offline.insertion import VehiclePlan
+
+    trips, vehicles = loaded_instance(4)
+    by_id = {t.id: t for t in trips}
+    plain = BASES["insertion"]()(trips, vehicles, ORACLE, PARAMS)
+    plans = [VehiclePlan.build(v, plain.schedules[v.id], by_id, ORACLE, PARAMS) for v in vehicles]
+    served = {s.request_id for p in plans for s in p.stops if s.kind is StopKind.PICKUP}
+    out, rounds, back = _repair(
+        plans, set(plain.rejected), frozenset(plain.accepted), by_id, ORACLE, PARAMS,
+        rounds=50, max_remove=6, n_vehicles=50, rng=random.Random(0),
+    )  # fmt: skip
+    after = {s.request_id for p in out for s in p.stops if s.kind is StopKind.PICKUP}
+    assert rounds == 50 or back == len(plain.rejected)
+    assert set(plain.accepted) <= after and len(after) == len(served) + back
+    for v, p in zip(vehicles, out, strict=True):
+        assert evaluate(v, p.stops, by_id, ORACLE, PARAMS).feasible

@@ -152,3 +152,10 @@ class ForecastConfig:
         "displaced is inserted back",
         **_range(1, 100_000),
     )
+    repair_rounds: int = _f(
+        0,
+        "method=ghosts: rounds at most of the repair that makes room for pre-bookings the plain plan "
+        "accepts and the shaped one lost (each: free the requests nearest to one of them, reinsert "
+        "all by regret insertion, keep if more of them are served; 0: no repair)",
+        **_range(0, 10_000_000),
+    )

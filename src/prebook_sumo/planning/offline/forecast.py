@@ -24,7 +24,13 @@ is shared with the online step): the wrapper enforces it instead of the objectiv
 3. Every pre-booking not in the stripped plan (rejected for a ghost, or left out by the
    rebuild) is inserted back at its cheapest feasible place, the plain plan's accepted ones
    first.
-4. The shaped plan is used only if it accepts every pre-booking the plain plan accepts;
+4. If some pre-booking the plain plan accepts is still out, a repair makes room for it
+   (``repair_rounds``): a round takes one such pre-booking, removes the accepted requests
+   nearest to it in space and time and reinserts them with it by regret insertion (the
+   LNS's own moves, :mod:`~prebook_sumo.planning.offline.lns_ops`); the round is kept
+   only if the plan then serves more of the plain plan's pre-bookings (or as many, and
+   more in all), so the ghosts' shaping survives everywhere the repair does not touch.
+5. The shaped plan is used only if it accepts every pre-booking the plain plan accepts;
    otherwise the plain plan is returned (``require_plain_answers=False``: if it accepts at
    least as many, with an offline objective no worse). Either way the result passes the offline audit
    (:func:`~prebook_sumo.planning.offline.common.audit`): never an infeasible plan, never a
@@ -36,6 +42,7 @@ from __future__ import annotations
 import functools
 import heapq
 import logging
+import random
 import time
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
@@ -47,6 +54,7 @@ from prebook_sumo.network.oracle import NetworkOracle
 from prebook_sumo.planning.interfaces import OfflineResult, PrebookingPlanner
 from prebook_sumo.planning.offline.common import audit, check_inputs, sort_key
 from prebook_sumo.planning.offline.insertion import VehiclePlan
+from prebook_sumo.planning.offline.lns_ops import Context, PlanState, nearest_in_space, regret_insert, remove
 from prebook_sumo.planning.offline.local_insert import exact_best_insertion
 from prebook_sumo.planning.schedule import Insertion, Schedule, evaluate, make_trip
 
@@ -66,6 +74,8 @@ class ForecastStats:
     joint_accepted: int = 0  # real pre-bookings the joint plan served
     rebuilt_vehicles: int = 0  # stripped schedules that were infeasible and rebuilt
     reinserted: int = 0  # pre-bookings inserted back after the ghosts were removed
+    repair_rounds: int = 0  # repair rounds run (step 4)
+    repaired: int = 0  # pre-bookings of the plain plan the repair brought back
     shaped_accepted: int = 0
     plain_refused: int = 0  # pre-bookings the plain plan accepts that the shaped one refuses
     used: str = "plain"  # "shaped" or "plain"
@@ -80,7 +90,10 @@ class ForecastPlanner:
     ``reinsert_vehicles`` nearest vehicles by expected position are tried per pre-booking
     inserted back. ``require_plain_answers=False`` uses the shaped plan also when it refuses
     some pre-bookings the plain plan accepts, if it accepts at least as many and its offline
-    objective is no worse. Deterministic when ``base`` and ``ghosts`` are.
+    objective is no worse. ``repair_rounds`` bounds the repair of step 4 (0: none); each round
+    removes ``repair_remove`` requests at most (at least 2), drawn by a RNG seeded with
+    ``repair_seed``. Deterministic when ``base`` and ``ghosts`` are (the repair counts rounds,
+    not seconds).
     """
 
     def __init__(
@@ -90,15 +103,28 @@ class ForecastPlanner:
         *,
         reinsert_vehicles: int = 50,
         require_plain_answers: bool = True,
+        repair_rounds: int = 0,
+        repair_remove: int = 6,
+        repair_seed: int = 0,
     ) -> None:
+        if repair_rounds < 0 or repair_remove < 2:
+            raise ValueError(
+                f"repair_rounds {repair_rounds} must be >= 0, repair_remove {repair_remove} >= 2"
+            )
         self.base = base
+        self.repair_rounds = repair_rounds
+        self.repair_remove = repair_remove
+        self.repair_seed = repair_seed
         self.require_plain_answers = require_plain_answers
         self.ghosts = ghosts
         self.reinsert_vehicles = reinsert_vehicles
         self.last_stats = ForecastStats()
 
     def __repr__(self) -> str:
-        return f"ForecastPlanner({self.base!r}, reinsert_vehicles={self.reinsert_vehicles})"
+        return (
+            f"ForecastPlanner({self.base!r}, reinsert_vehicles={self.reinsert_vehicles}, "
+            f"repair_rounds={self.repair_rounds})"
+        )
 
     def __call__(
         self,
@@ -129,6 +155,23 @@ class ForecastPlanner:
         reinserted = 0
         for rid in order:
             reinserted += self._insert(plans, by_id[rid], by_id, oracle, params)
+        missing = set(plain.accepted) - {
+            s.request_id for p in plans for s in p.stops if s.kind is StopKind.PICKUP
+        }
+        rounds = repaired = 0
+        if missing and self.repair_rounds:
+            plans, rounds, repaired = _repair(
+                plans,
+                missing,
+                plain.accepted,
+                by_id,
+                oracle,
+                params,
+                rounds=self.repair_rounds,
+                max_remove=self.repair_remove,
+                n_vehicles=self.reinsert_vehicles,
+                rng=random.Random(self.repair_seed),
+            )
         shaped = audit({p.vehicle.id: p.stops for p in plans}, by_id, vehicles, oracle, params, 0.0)
         refused = len(plain.accepted - shaped.accepted)
         if self.require_plain_answers:
@@ -142,6 +185,8 @@ class ForecastPlanner:
             joint_accepted=sum(r in by_id for r in joint.accepted),
             rebuilt_vehicles=rebuilt,
             reinserted=reinserted,
+            repair_rounds=rounds,
+            repaired=repaired,
             shaped_accepted=len(shaped.accepted),
             plain_refused=refused,
             used="shaped" if use_shaped else "plain",
@@ -213,6 +258,46 @@ def _strip(
     return plans, rebuilt, left_out
 
 
+def _repair(
+    plans: list[VehiclePlan],
+    missing: set[RequestId],
+    keep: frozenset[RequestId] | set[RequestId],
+    trips: Mapping[RequestId, TripSpec],
+    oracle: NetworkOracle,
+    params: ServiceParams,
+    *,
+    rounds: int,
+    max_remove: int,
+    n_vehicles: int,
+    rng: random.Random,
+) -> tuple[list[VehiclePlan], int, int]:
+    """Step 4 of the module docstring: make room for the pre-bookings in ``missing`` (the
+    plain plan's, set ``keep``, that the shaped plan lost). Returns the plans, the rounds run
+    and how many of ``missing`` are back. A round's score is (pre-bookings of ``keep``
+    served, pre-bookings served); it is kept only if the score rises."""
+    state = PlanState.build(list(plans))
+    ctx = Context.build(trips, oracle, params)
+
+    def score() -> tuple[int, int]:
+        return sum(r in state.where for r in keep), len(state.where)
+
+    done = 0
+    while done < rounds:
+        todo = sorted((r for r in missing if r not in state.where), key=ctx.rank.__getitem__)
+        if not todo:
+            break
+        done += 1
+        target = rng.choice(todo)
+        before = score()
+        state.begin()
+        removed = remove(state, ctx, nearest_in_space(state, ctx, target, rng.randint(2, max_remove)))
+        regret_insert(state, ctx, [target, *removed], 2, n_vehicles)
+        if score() <= before:
+            state.rollback()
+    back = sum(r in state.where for r in missing)
+    return state.plans, done, back
+
+
 def _with_runtime(result: OfflineResult, runtime: float) -> OfflineResult:
     return OfflineResult(result.schedules, result.accepted, result.rejected, result.objective, runtime)
 
@@ -242,4 +327,5 @@ class ForecastFactory:
             functools.partial(ghost_requests, cfg),
             reinsert_vehicles=fc.reinsert_vehicles,
             require_plain_answers=fc.require_plain_answers,
+            repair_rounds=fc.repair_rounds,
         )

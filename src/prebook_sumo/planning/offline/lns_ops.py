@@ -198,7 +198,7 @@ def remove_by_space(rng: random.Random, state: PlanState, ctx: Context, q: int) 
     if not state.where:
         return []
     seed = rng.choice(list(state.where))
-    return [seed, *_nearest_in_space(state, ctx, seed, q - 1)]
+    return [seed, *nearest_in_space(state, ctx, seed, q - 1)]
 
 
 def remove_around_rejected(rng: random.Random, state: PlanState, ctx: Context, q: int) -> list[RequestId]:
@@ -209,10 +209,10 @@ def remove_around_rejected(rng: random.Random, state: PlanState, ctx: Context, q
     if not rejected:
         return []
     seed = rng.choice(rejected)
-    return [seed, *_nearest_in_space(state, ctx, seed, q)]
+    return [seed, *nearest_in_space(state, ctx, seed, q)]
 
 
-def _nearest_in_space(state: PlanState, ctx: Context, seed: RequestId, n: int) -> list[RequestId]:
+def nearest_in_space(state: PlanState, ctx: Context, seed: RequestId, n: int) -> list[RequestId]:
     """The ``n`` accepted requests within :data:`SPACE_WINDOW` of ``seed``'s earliest
     pick-up whose origin and destination are closest to ``seed``'s."""
     s = ctx.trips[seed].request
