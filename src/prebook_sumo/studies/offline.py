@@ -243,26 +243,36 @@ def summarize(table: pd.DataFrame) -> pd.DataFrame:
 
 
 def plot(summary: pd.DataFrame, path: Path, reference: str) -> None:
-    fig = Figure(figsize=(6.4, 4.4))
-    ax = fig.subplots()
-    for _, row in summary.iterrows():
-        is_fbo = str(row["planner"]).startswith("FBO")
-        ax.scatter(
-            row["runtime_s"],
-            row["relative_objective"],
-            marker="o" if is_fbo else "s",
-            color="tab:blue" if is_fbo else "tab:orange",
-        )
-        ax.annotate(
-            row["planner"],
-            (row["runtime_s"], row["relative_objective"]),
-            fontsize=7,
-            xytext=(3, 3),
-            textcoords="offset points",
-        )
-    ax.set_xscale("log")
-    ax.set_xlabel("computation time [s] (mean over seeds)")
-    ax.set_ylabel(f"objective relative to {reference} (> 1: better)")
-    ax.grid(True, alpha=0.3)
+    """Fig. off_sol: objective relative to ``reference`` against computation time, all
+    planners (left) and, right, the planners within 0.5 % of the best, with the relative
+    objective in per mille: at Manhattan scale the FBO variants differ by less than the
+    width of a dot on the left panel."""
+    fig = Figure(figsize=(11.0, 4.4))
+    full, zoom = fig.subplots(1, 2)
+    best = float(summary["relative_objective"].max())
+    close = summary[summary["relative_objective"] >= best - 0.005]
+    for ax, rows, scale in ((full, summary, 1.0), (zoom, close, 1000.0)):
+        for k, (_, row) in enumerate(rows.iterrows()):
+            is_fbo = str(row["planner"]).startswith("FBO")
+            y = (row["relative_objective"] - (1.0 if scale != 1.0 else 0.0)) * scale
+            ax.scatter(
+                row["runtime_s"],
+                y,
+                marker="o" if is_fbo else "s",
+                color="tab:blue" if is_fbo else "tab:orange",
+            )
+            ax.annotate(
+                row["planner"],
+                (row["runtime_s"], y),
+                fontsize=7,
+                xytext=(3, 3 if k % 2 == 0 else -9),  # alternate sides: neighbours overlap less
+                textcoords="offset points",
+            )
+        ax.set_xscale("log")
+        ax.set_xlabel("computation time [s] (mean over seeds)")
+        ax.grid(True, alpha=0.3)
+    full.set_ylabel(f"objective relative to {reference} (> 1: better)")
+    zoom.set_ylabel(f"(objective / {reference} − 1) × 1000 (> 0: better)")
+    zoom.set_title("within 0.5 % of the best", fontsize=9)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
