@@ -85,3 +85,47 @@ def test_sigterm_during_start_up_claims_nothing(tmp_path: Path, monkeypatch, cap
     err = capsys.readouterr().err
     assert "before any output was written" in err and "partial outputs" not in err
     assert not out.exists()
+
+
+def _live_and_dead_pids():
+    """A process that runs for the test, and the id of one that has ended."""
+    import subprocess
+    import sys
+
+    live = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(120)"])
+    dead = subprocess.Popen([sys.executable, "-c", "pass"])
+    dead.wait()
+    return live, dead.pid
+
+
+def _mark_running(out: Path, pid: int, host: str | None = None) -> None:
+    import socket
+
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "requests.csv").write_text("id\n")
+    marker = {"status": "running", "pid": pid, "host": host or socket.gethostname()}
+    (out / MARKER).write_text(json.dumps(marker))
+
+
+def test_a_folder_a_live_run_writes_into_is_never_cleared(tmp_path: Path):
+    """--overwrite clears a folder left by a dead run, never one a live process still marks
+    running (a worker of a sweep killed hard goes on writing there); another host's marker
+    cannot be checked and does not block."""
+    from prebook_sumo.results.run_dir import claim, running_elsewhere
+
+    live, dead = _live_and_dead_pids()
+    try:
+        _mark_running(tmp_path / "busy", live.pid)
+        assert running_elsewhere(tmp_path / "busy") == live.pid
+        with pytest.raises(OutputError, match=rf"busy is in use: .*process {live.pid}, which still runs"):
+            claim(tmp_path / "busy", [], overwrite=True, command="run")
+        assert (tmp_path / "busy" / "requests.csv").is_file()
+        _mark_running(tmp_path / "left", dead)
+        assert running_elsewhere(tmp_path / "left") is None
+        claim(tmp_path / "left", [], overwrite=True, command="run")
+        assert not (tmp_path / "left" / "requests.csv").exists()
+        _mark_running(tmp_path / "far", live.pid, host="another-host")
+        assert running_elsewhere(tmp_path / "far") is None
+    finally:
+        live.kill()
+        live.wait()

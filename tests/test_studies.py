@@ -244,6 +244,37 @@ def test_report_of_a_folder_without_runs_is_a_user_error(tmp_path: Path) -> None
         make_report(tmp_path)
 
 
+def test_a_sweep_never_clears_a_run_folder_a_live_process_writes_into(tmp_path: Path) -> None:
+    """A worker left running by a sweep killed hard still marks its folder running: a second
+    sweep refuses with one line (exit 2 from the CLI), and a worker that finds the folder
+    taken returns a failure without clearing it."""
+    import socket
+    import subprocess
+    import sys
+
+    from prebook_sumo.cli.main import main
+    from prebook_sumo.errors import RunFolderError
+    from prebook_sumo.studies.sweep import execute_task
+
+    study = _study(tmp_path, {"fleet.size": [5, 10]}, [1])
+    task = plan_runs(load_study(study))[1]
+    live = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(120)"])
+    try:
+        task.run_dir.mkdir(parents=True)
+        marker = {"status": "running", "pid": live.pid, "host": socket.gethostname()}
+        (task.run_dir / "run.json").write_text(json.dumps(marker))
+        (task.run_dir / "requests.csv").write_text("id\n")
+        with pytest.raises(RunFolderError, match=rf"process {live.pid}, which still runs .*1 run folder"):
+            sweep(load_study(study), _never, progress=False)
+        assert main(["sweep", str(study), "--quiet"]) == 2
+        outcome = execute_task(task)
+        assert outcome.status is RunStatus.FAILED and "in use by process" in (outcome.error or "")
+        assert (task.run_dir / "requests.csv").is_file()
+    finally:
+        live.kill()
+        live.wait()
+
+
 # -- real sweeps (SUMO in worker processes) ---------------------------------------------------
 
 

@@ -23,6 +23,7 @@ import datetime as dt
 import json
 import os
 import shutil
+import socket
 import sys
 from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
@@ -73,6 +74,12 @@ def claim(output_dir: Path, inputs: Sequence[tuple[str, Path]], *, overwrite: bo
                 "and writes its output folder, so choose an --output outside the inputs"
             )
     if out.is_dir():
+        pid = running_elsewhere(out)
+        if pid is not None:
+            raise OutputError(
+                f"output folder {output_dir} is in use: its {MARKER} marks it running by process {pid}, "
+                "which still runs; stop that run or choose another --output"
+            )
         content = sorted(c.name for c in out.iterdir() if c.name not in BOOKKEEPING)
         if content and not overwrite:
             raise OutputError(
@@ -113,6 +120,7 @@ def write_marker(out: Path, state: RunState, *, command: str = "", reason: str |
         "version": __version__,
         "started": (old or {}).get("started", now),
         "pid": os.getpid(),
+        "host": socket.gethostname(),  # a pid means something only on its own host
     }
     if state is not RunState.RUNNING:
         data["finished"] = now
@@ -158,10 +166,24 @@ def check_resumable(run_dir: Path) -> None:
         raise RunFolderError(f"{run_dir} has no readable {MARKER}: it is not the folder of a run")
     if marker.get("status") == RunState.COMPLETE:
         raise RunFolderError(f"{run_dir} holds a complete run: there is nothing to resume")
-    pid = marker.get("pid")
-    running = marker.get("status") == RunState.RUNNING
-    if running and isinstance(pid, int) and pid != os.getpid() and _alive(pid):
+    pid = running_elsewhere(Path(run_dir))
+    if pid is not None:
         raise RunFolderError(f"{run_dir} is marked running by process {pid}, which still runs: stop it first")
+
+
+def running_elsewhere(run_dir: Path) -> int | None:
+    """The id of another live process of this host that has ``run_dir`` marked running, else
+    None. Why: a sweep killed hard (SIGKILL) leaves its worker processes running, and a second
+    sweep or ``--overwrite`` must not clear a folder that a live run still writes into. A marker
+    written on another host (a cluster's shared file system) cannot be checked and counts as
+    not running, as does a process id that no longer exists."""
+    marker = read_marker(Path(run_dir))
+    if marker is None or marker.get("status") != RunState.RUNNING:
+        return None
+    pid, host = marker.get("pid"), marker.get("host")
+    if not isinstance(pid, int) or pid == os.getpid() or (host is not None and host != socket.gethostname()):
+        return None
+    return pid if _alive(pid) else None
 
 
 @contextmanager

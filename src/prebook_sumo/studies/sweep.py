@@ -27,9 +27,9 @@ from pathlib import Path
 from tqdm import tqdm
 
 from prebook_sumo.config import load_config
-from prebook_sumo.errors import ConfigError
+from prebook_sumo.errors import ConfigError, RunFolderError
 from prebook_sumo.results.report import write_run_report
-from prebook_sumo.results.run_dir import RunState, read_marker
+from prebook_sumo.results.run_dir import RunState, read_marker, running_elsewhere
 from prebook_sumo.simulation.loop import run
 from prebook_sumo.studies.record import Provenance, is_recorded, record_run, write_audit
 from prebook_sumo.studies.spec import (
@@ -158,6 +158,10 @@ def _write_point(task: RunTask) -> None:
 def execute_task(task: RunTask) -> RunOutcome:
     """Run one task in the current process: a failure is written to ``error.txt`` and returned,
     never raised (a KeyboardInterrupt is: the run's partial outputs say ``interrupted``)."""
+    busy = running_elsewhere(task.run_dir)
+    if busy is not None:  # started after the sweep's own check (another sweep got there first)
+        reason = f"{task.run_dir} is in use by process {busy}, which still runs; not cleared"
+        return RunOutcome(task.name, RunStatus.FAILED, reason)
     if task.run_dir.exists():
         shutil.rmtree(task.run_dir)  # an incomplete or failed earlier attempt
     task.run_dir.mkdir(parents=True)
@@ -255,6 +259,13 @@ def sweep(spec: StudySpec, engine: Engine, *, progress: bool = True, only: Selec
     provenance = Provenance.of_checkout() if spec.results is not None else None
     done_before = {t.name for t in tasks if _done_before(t, provenance)}
     todo = [t for t in tasks if t.name not in done_before]
+    busy = [(t, pid) for t in todo if (pid := running_elsewhere(t.run_dir)) is not None]
+    if busy:
+        t, pid = busy[0]
+        raise RunFolderError(
+            f"{t.run_dir}: marked running by process {pid}, which still runs (another sweep of this "
+            f"study, or a worker of one that was killed); stop it first ({len(busy)} run folder(s) in use)"
+        )
     outcomes = [RunOutcome(t.name, RunStatus.SKIPPED) for t in tasks if t.name in done_before]
     by_name = {t.name: t for t in tasks}
     bar = None
