@@ -12,7 +12,7 @@ import pytest
 
 from prebook_sumo.config import load_config
 from prebook_sumo.data.demand import synthetic_requests, write_requests
-from prebook_sumo.errors import ConfigError
+from prebook_sumo.errors import ConfigError, NetworkError
 from prebook_sumo.model import Position, Stop, StopKind
 from prebook_sumo.network.learned_times import (
     LEARNED_FILE,
@@ -215,6 +215,12 @@ def test_learned_times_beat_calibrated_factors_under_signals(tmp_path: Path, sig
     driving = _run(tmp_path / "driving", signal_net, bg, [*learned_mode, "network.learned_z_drives=driving"])
     seen = driving["learned_travel_times"]["z_legs_seen"], info["z_legs_seen"]
     assert 3 * seen[0] < seen[1], seen
+    # the detour limit on the 0.98-quantile: a wider z of the same errors, the run audited
+    detour = _run(
+        tmp_path / "detour", signal_net, bg, [*learned_mode, "network.learned_detour_quantile=0.98"]
+    )
+    d = detour["learned_travel_times"]
+    assert d["detour_quantile"] == 0.98 and d["detour_z"] > d["z"] > 0
 
 
 def test_a_drive_from_mid_edge_still_waits_at_its_end(demo_network) -> None:
@@ -350,3 +356,51 @@ def test_departures_teach_z_only_with_all_drives_and_learned_times(drives: str, 
     assert upd.learns_legs and upd.learns_departures is counted
     with pytest.raises(ConfigError, match="learned_z_drives"):
         load_config(DEMO_CONFIG, [*mode[:2], "network.learned_z_drives=some"])
+
+
+def test_the_detour_limit_can_be_checked_on_a_higher_quantile(demo_network) -> None:
+    """``learned_detour_quantile``: the detour z is that quantile of the same errors, and a
+    ride alone's limit loses (detour z - z) sd of its direct leg, so that checking it on
+    the planners' quantile means checking it on the detour's. Off (or not above z): 0."""
+    net = SumoNetwork(DEMO_NET, leg_overhead=0.0)
+    n = len(net.edge_ids)
+    rng = np.random.default_rng(5)
+    mean = net.free_time * (1 + rng.random(n))
+    net.set_learned_edge_times(mean, (0.3 * mean) ** 2, np.zeros(len(net.arc_src)), 1.2816)
+    a = Position(net.edge_ids[0], 0.0)
+    b = next(Position(e, 0.0) for e in net.edge_ids[1:] if net.route(a, Position(e, 0.0))[1:-1])
+    with net.expected_times():
+        m = net.travel_time(a, b, 0.0)
+    sd = (net.travel_time(a, b, 0.0) - m) / 1.2816
+    assert sd > 0
+    assert net.detour_margin(a, b, 0.0) == 0.0  # no detour z: the planners' quantile
+    net.set_detour_z(1.0)
+    assert net.detour_margin(a, b, 0.0) == 0.0  # below z: never a wider limit
+    net.set_detour_z(2.5)
+    assert net.detour_margin(a, b, 0.0) == pytest.approx((2.5 - 1.2816) * sd)
+    assert m + 1.2816 * sd + net.detour_margin(a, b, 0.0) == pytest.approx(m + 2.5 * sd)
+    with net.expected_times():
+        assert net.detour_margin(a, b, 0.0) == 0.0
+    with pytest.raises(NetworkError, match="detour z"):
+        net.set_detour_z(-1.0)
+
+    mode = ["network.travel_times=learned", "network.learned_min_drives=10"]
+    fresh = SumoNetwork(DEMO_NET, leg_overhead=0.0)
+    upd = LearnedTimesUpdater(
+        load_config(DEMO_CONFIG, [*mode, "network.learned_detour_quantile=0.97"]), fresh
+    )
+    assert upd.detour_z == pytest.approx(1.8808, abs=1e-3)  # the normal z of 0.97 until calibrated
+    k = 0
+    i, j = int(fresh.arc_src[k]), next(bb for (_, bb), kk in fresh.arc_of.items() if kk == k)
+    for _ in range(20):
+        upd.model.add(Traversal(i, j, 0.0, 3 * fresh.free_time[i] + float(fresh.arc_fixed[k])))
+    errors = rng.standard_t(3, 500) * 10.0  # heavy-tailed: the 0.97-quantile is far out
+    for e in errors:
+        upd.leg(100.0, 400.0, 400.0 + e, 10.0)
+    upd.batch(400.0, None)  # type: ignore[arg-type]  # the learned updater reads no SUMO here
+    assert fresh.z == pytest.approx(np.quantile(errors / 10.0, 0.9))
+    assert fresh.detour_z == pytest.approx(np.quantile(errors / 10.0, 0.97))
+    info = upd.kpis()["learned_travel_times"]
+    assert info["detour_quantile"] == 0.97 and info["detour_z"] == fresh.detour_z
+    plain = LearnedTimesUpdater(load_config(DEMO_CONFIG, mode), SumoNetwork(DEMO_NET, leg_overhead=0.0))
+    assert plain.detour_z == 0.0 and plain.kpis()["learned_travel_times"]["detour_z"] is None

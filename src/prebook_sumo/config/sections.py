@@ -80,6 +80,14 @@ class NetworkConfig:
         "ETAs and the direct time of the detour promise use the mean; 0.5 = plan on the mean",
         **_range(0.5, 0.999),
     )
+    learned_detour_quantile: float | None = _f(
+        None,
+        "travel_times=learned: check the detour limit of a request answered during the day on this "
+        "quantile of its direct drive instead of learned_quantile (its z follows the fleet's errors "
+        "the same way): a ride alone that takes longer than its quantile breaks the detour promise whatever "
+        "the planner does, while a late pick-up can still be mended; none = learned_quantile",
+        **_range(0.5, 0.999),
+    )
     learned_calibrate_quantile: bool = _f(
         True,
         "travel_times=learned: z of the quantile follows the learned_quantile of the fleet's "

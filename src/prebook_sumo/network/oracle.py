@@ -120,6 +120,8 @@ class SumoNetwork:
         self.edge_var = np.zeros(n)
         self._has_var = False
         self.z = 0.0
+        # z of the detour limit (network.learned_detour_quantile): 0 = the planners' z
+        self.detour_z = 0.0
         self._spread_on = True
         self._eff_speed = self.speed.copy()
         # the part of each edge's time spent waiting at its end (learned times only):
@@ -251,6 +253,31 @@ class SumoNetwork:
         if not math.isfinite(z) or z < 0:
             raise NetworkError(f"quantile z: expected a finite value >= 0, got {z}")
         self.z = float(z)
+
+    def set_detour_z(self, z: float) -> None:
+        """Check detour limits from now on as if a ride alone drove ``z`` standard
+        deviations above its mean (see :meth:`detour_margin`); 0 = the planners' z."""
+        if not math.isfinite(z) or z < 0:
+            raise NetworkError(f"detour z: expected a finite value >= 0, got {z}")
+        self.detour_z = float(z)
+
+    def detour_margin(self, a: Position, b: Position, t: float) -> float:
+        """Seconds to take off a detour limit so that a ride alone from ``a`` to ``b``
+        fits it on the detour's quantile (``detour_z``) rather than the planners' one.
+
+        The planners check a ride's time on mean + z sd of its legs against
+        (1 + max detour) x the *mean* direct time, so a ride alone on its fastest path is
+        accepted when mean + z sd fits; the drive that then takes longer breaks a promise
+        no re-planning can mend (there is no detour to cut). Taking (detour_z - z) sd of
+        the direct leg off the limit makes that check mean + detour_z sd, for the detour
+        promise alone: the pick-up window keeps the planners' z. 0 without learned spread,
+        or when ``detour_z`` is not above z."""
+        if not self._spread() or self.detour_z <= self.z or a == b:
+            return 0.0
+        with self.expected_times():
+            mean = self.travel_time(a, b, t)
+        sd = (self.travel_time(a, b, t) - mean) / self.z
+        return (self.detour_z - self.z) * max(sd, 0.0)
 
     @contextlib.contextmanager
     def expected_times(self) -> Iterator[None]:

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable, Iterable, Mapping, Sequence
+from dataclasses import replace
 from typing import TypeVar
 
 from prebook_sumo.config import Config
@@ -99,7 +100,13 @@ class Dispatch:
                 # (not the factor-based estimate made when the demand was loaded), on the
                 # expected direct time even where planners see a quantile
                 with self.network.expected_times():
-                    self.trips[rid] = make_trip(self.trips[rid].request, self.network, self.params)
+                    trip = make_trip(self.trips[rid].request, self.network, self.params)
+                # network.learned_detour_quantile: a ride alone must fit on that quantile
+                r = trip.request
+                margin = self.network.detour_margin(r.origin, r.destination, r.earliest_pickup)
+                if margin > 0:
+                    trip = replace(trip, max_ride_time=trip.max_ride_time - margin)
+                self.trips[rid] = trip
                 self.ledger.replace_trip(self.trips[rid])
             self.operator.add_trips([self.trips[rid]])
         decision = self._timed(lambda: self.operator.batch(t, states, plans, new))

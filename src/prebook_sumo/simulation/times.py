@@ -215,6 +215,14 @@ class LearnedTimesUpdater:
             cfg.network.learned_calibrate_quantile,
         )  # fmt: skip
         self.z = self.rule.start
+        # learned_detour_quantile: the detour limit's own z, from the same errors (its start
+        # is the planners' start shifted as the normal quantiles are)
+        self.detour_rule: ZRule | None = None
+        q_d = cfg.network.learned_detour_quantile
+        if q_d is not None:
+            shift = NormalDist().inv_cdf(q_d) - NormalDist().inv_cdf(self.quantile)
+            self.detour_rule = replace(self.rule, quantile=q_d, start=max(0.0, self.rule.start + shift))
+        self.detour_z = self.detour_rule.start if self.detour_rule else 0.0
         self.z_every_batch = cfg.network.learned_z_update == "batch"
         self.z_drives = cfg.network.learned_z_drives
         self.z_calibrated_at: float | None = None  # when z first came from the fleet's errors
@@ -247,6 +255,10 @@ class LearnedTimesUpdater:
                     # the saved errors' z is this run's start (and the prior it shrinks to)
                     self.rule = replace(self.rule, start=calibrated_z(self.carried, self.quantile))
                     self.z = self.rule.start
+                    if self.detour_rule is not None:
+                        q_d = self.detour_rule.quantile
+                        self.detour_rule = replace(self.detour_rule, start=calibrated_z(self.carried, q_d))
+                        self.detour_z = self.detour_rule.start
             else:
                 self.residuals.extend(saved)
 
@@ -270,10 +282,12 @@ class LearnedTimesUpdater:
                 if self.network.z != self.z:
                     self.network.set_quantile_z(self.z)
                     self.z_batch_changes += 1
+                self.network.set_detour_z(self.detour_z)
             return
         est = self.model.estimate(t, self.prior_factors.at(t))
         self._recalibrate(t)
         self.network.set_learned_edge_times(est.mean, est.var, est.turn_extra, self.z, est.wait)
+        self.network.set_detour_z(self.detour_z)
         self.z_history.append([t, round(self.z, 4)])
         self.classes = est.classes
         self.updates += 1
@@ -297,6 +311,8 @@ class LearnedTimesUpdater:
     def _recalibrate(self, t: float) -> None:
         """z of the errors in the window now (the starting z until the rule calibrates)."""
         self.z = self.rule.z(self.residuals)
+        if self.detour_rule is not None:
+            self.detour_z = self.detour_rule.z(self.residuals)
         if self.z_calibrated_at is None and self.rule.calibrated(self.residuals):
             self.z_calibrated_at = t
 
@@ -321,6 +337,8 @@ class LearnedTimesUpdater:
                 "warm_start_drives": self.warm_drives,
                 "warm_start_errors_carried": len(self.carried),
                 "z_at_updates": self.z_history,
+                "detour_quantile": self.detour_rule.quantile if self.detour_rule else None,
+                "detour_z": self.detour_z if self.detour_rule else None,
             }
         }
 
