@@ -222,6 +222,23 @@ def test_horizon_figure_of_a_horizon_grid(tmp_path: Path) -> None:
     assert figures.horizons(_fake_table([5], None), tmp_path / "none.png") is None
 
 
+def test_horizon_means_leave_out_a_request_set_still_being_filled_in() -> None:
+    """Set 3 has only one of the three cells: the means are those of sets 1 and 2, so no
+    cell is a mean of other sets than its neighbours'."""
+    rows = [
+        {"seed": seed, "operator.t_short": s, "operator.t_rev": r}
+        for seed in (1, 2, 3)
+        for s in (360, 540)
+        for r in (360, 540)
+        if r >= s and (seed < 3 or s == r == 360)
+    ]
+    table = pd.DataFrame(rows)
+    kept, sets = figures._complete_sets(table, ["operator.t_short", "operator.t_rev"])
+    assert sets == [1, 2] and sorted(kept["seed"].unique()) == [1, 2] and len(kept) == 6
+    alone = table[table["seed"] == 3]
+    assert figures._complete_sets(alone, ["operator.t_short", "operator.t_rev"])[1] == [3]
+
+
 def test_figures_without_completed_runs_are_skipped(tmp_path: Path) -> None:
     """A table of failed runs gives no figures instead of an error."""
     t = pd.DataFrame([{"run": "a", "status": "failed", "prebooking_share": 0.0}])

@@ -207,6 +207,7 @@ def horizons(table: pd.DataFrame, path: Path) -> Path | None:
     short, rev = HORIZON_KEYS
     if t[short].nunique() < 2 and t[rev].nunique() < 2:
         return None
+    t, sets = _complete_sets(t, [short, rev])
     panels = [
         (c, label)
         for c, label in (
@@ -230,7 +231,23 @@ def horizons(table: pd.DataFrame, path: Path) -> Path | None:
             ax.text(j, i, text, ha="center", va="center", color="w", fontsize=7)
         fig.colorbar(im, ax=ax, label=label)
         ax.set_title(label)
+    if sets:
+        fig.suptitle(f"mean of request set{'s' if len(sets) > 1 else ''} {', '.join(map(str, sets))}")
     return _save(fig, path)
+
+
+def _complete_sets(t: pd.DataFrame, keys: list[str]) -> tuple[pd.DataFrame, list[Any]]:
+    """Only the request sets (``seed``) that have a run in every cell any set has: while a
+    study is being filled in, a mean over the sets a cell happens to have would compare
+    cells of different sets. Without a ``seed`` column, the table as it is."""
+    if "seed" not in t:
+        return t, []
+    cells = t[keys].drop_duplicates()
+    per_set = t.groupby("seed")[keys].apply(lambda g: len(g.drop_duplicates()))
+    full = sorted(per_set.index[per_set == len(cells)])
+    if not full:  # no set has every cell: show what there is
+        return t, sorted(t["seed"].unique())
+    return t[t["seed"].isin(full)], full
 
 
 STUDY_FIGURES = (
