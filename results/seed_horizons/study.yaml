@@ -23,5 +23,5 @@ grid:
   operator.t_rev: [360, 540, 720, 900, 1080]
 require:
   - operator.t_rev >= operator.t_short
-seeds: [42]
+seeds: [42, 43, 44]
 seed_keys: [simulation.seed, demand.seed]
