@@ -446,4 +446,5 @@ def test_studies_shipped_with_the_repository_are_valid() -> None:
     assert grid.results == ROOT / "results" / "seed_study"
     assert grid.grid[0].values == share.grid[0].values and len(grid.grid[1].values) == 3
     horizons = load_study(ROOT / "configs" / "studies" / "seed_horizons.yaml")
-    assert horizons.n_runs == 15 and horizons.results == ROOT / "results" / "seed_horizons"
+    # 15 horizon pairs (T_rev >= T_short) x the seed's 3 request sets
+    assert horizons.n_runs == 45 and horizons.results == ROOT / "results" / "seed_horizons"
