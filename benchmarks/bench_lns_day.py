@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import dataclasses
 import hashlib
 import pickle
 import time
@@ -39,6 +40,7 @@ COLUMNS = [
     *("planner", "config", "overrides", "seed", "n_requests", "n_vehicles", "served"),
     *("objective_eur", "planning_s", "start", "start_served", "start_objective_eur"),
     *("start_s", "search_s", "search_cpu_s", "rounds", "improvements", "lns_seed"),
+    *("lns_overrides", "initial_inserted", "rounds_by_operator", "wins_by_operator", "weights_at_end"),
 ]
 
 
@@ -60,6 +62,18 @@ class Replay:
         return self.result
 
 
+def _typed(annotation: object, value: str) -> object:
+    """A ``--lns-set`` value as the field's type (the dataclass annotations are strings)."""
+    name = str(annotation)
+    if name == "bool":
+        return value.lower() in ("1", "true", "yes")
+    if name == "int":
+        return int(value)
+    if name == "float":
+        return float(value)
+    return value
+
+
 def main(argv: list[str] | None = None) -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--config", type=Path, required=True)
@@ -76,6 +90,13 @@ def main(argv: list[str] | None = None) -> None:
     )
     ap.add_argument("--lns-iterations", type=int, default=1_000_000)
     ap.add_argument("--lns-seed", type=int, default=0)
+    ap.add_argument(
+        "--lns-set",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="an operator.lns key for the search (e.g. operator_weights=adaptive), repeatable",
+    )
     ap.add_argument("--cache", type=Path, default=Path("output/lns_day"), help="start-plan pickles")
     ap.add_argument("--csv", type=Path, help="append one row per planner")
     args = ap.parse_args(argv)
@@ -131,7 +152,14 @@ def main(argv: list[str] | None = None) -> None:
             limit = args.lns_time_limit
             if args.planning_limit is not None:
                 limit = max(0.0, args.planning_limit - starts[first].runtime - MARGIN)
-            config = LnsConfig(time_limit=limit, max_iterations=args.lns_iterations, seed=args.lns_seed)
+            extra = dict(kv.split("=", 1) for kv in args.lns_set)
+            types = {f.name: f.type for f in dataclasses.fields(LnsConfig)}
+            config = LnsConfig(
+                time_limit=limit,
+                max_iterations=args.lns_iterations,
+                seed=args.lns_seed,
+                **{k: _typed(types[k], v) for k, v in extra.items()},
+            )
             planner = LnsPlanner(config, Replay(starts[first], first))
             c0 = time.process_time()
             result = planner(trips, vehicles, oracle, params)
@@ -152,6 +180,11 @@ def main(argv: list[str] | None = None) -> None:
                     "rounds": st.iterations,
                     "improvements": st.improvements,
                     "lns_seed": args.lns_seed,
+                    "lns_overrides": " ".join(args.lns_set),
+                    "initial_inserted": st.initial_inserted,
+                    "rounds_by_operator": " ".join(f"{k}={v}" for k, v in sorted(st.tries.items())),
+                    "wins_by_operator": " ".join(f"{k}={v}" for k, v in sorted(st.wins.items())),
+                    "weights_at_end": " ".join(f"{k}={v:.3f}" for k, v in sorted(st.weights.items())),
                 }
             )
         else:

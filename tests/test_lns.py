@@ -19,9 +19,21 @@ from prebook_sumo.errors import ConfigError
 from prebook_sumo.model import Position, Request, RequestKind, Stop, StopKind, VehicleState
 from prebook_sumo.network.oracle import SumoNetwork, TravelTimeFactors
 from prebook_sumo.planning.offline.fbo import FboPlanner
-from prebook_sumo.planning.offline.insertion import InsertionPlanner, VehiclePlan
-from prebook_sumo.planning.offline.lns import LnsPlanner
-from prebook_sumo.planning.offline.lns_ops import DESTROY, Context, PlanState, remove
+from prebook_sumo.planning.offline.insertion import InsertionPlanner, VehiclePlan, fast_best_insertion
+from prebook_sumo.planning.offline.lns import (
+    SCORE_BEST,
+    WEIGHT_FLOOR,
+    LnsPlanner,
+    OperatorWeights,
+)
+from prebook_sumo.planning.offline.lns_ops import (
+    DESTROY,
+    Context,
+    PlanState,
+    pick_seed,
+    remove,
+    repair_all,
+)
 from prebook_sumo.planning.offline.memo import MemoOracle
 from prebook_sumo.planning.operator import PREBOOKING
 from prebook_sumo.planning.schedule import evaluate, make_trip, stops_for
@@ -46,13 +58,22 @@ def lns(start: str = "from_insertion", **changes) -> LnsPlanner:
 
 
 @pytest.mark.parametrize("start", STARTS)
-@pytest.mark.parametrize("acceptance", ["improve", "annealing"])
+@pytest.mark.parametrize(
+    "variant",
+    [
+        {"acceptance": "improve"},
+        {"acceptance": "annealing", "temperature": 2000.0},
+        {"operator_weights": "adaptive", "weight_segment": 10, "focus": "rejected"},
+        {"initial_repair": True},
+    ],
+    ids=["improve", "annealing", "adaptive_focus", "initial_repair"],
+)
 @pytest.mark.parametrize("seed", [0, 1, 2])
-def test_never_infeasible_never_worse(start, acceptance, seed):
+def test_never_infeasible_never_worse(start, variant, seed):
     """Every schedule passes evaluate; objective and served count never worse than the start."""
     trips, vehicles = random_instance(seed, n_requests=30, n_vehicles=3, horizon=3600.0)
     first = STARTS[start]()(trips, vehicles, ORACLE, PARAMS)
-    planner = lns(start, acceptance=acceptance, temperature=2000.0)
+    planner = lns(start, **variant)
     result = planner(trips, vehicles, ORACLE, PARAMS)
     check_result(result, trips, vehicles)
     assert result.objective <= first.objective + 1e-6
@@ -74,6 +95,84 @@ def test_improves_on_random_instances():
         assert result.objective < first.objective - 0.1
         more += len(result.accepted) > len(first.accepted)
     assert more >= 4
+
+
+def test_adaptive_weights_follow_the_paying_operator():
+    """An operator that scores in every round gains weight over one that never does; an
+    operator untried in a segment keeps its weight; none falls below the floor; a seed
+    draws the same operators."""
+    w = OperatorWeights(["a", "b", "c"], segment=4, reaction=0.5)
+    for _ in range(20):
+        w.record(0, SCORE_BEST)
+        w.record(1, 0.0)
+    assert w.weights[0] > 2.5 and w.weights[1] == WEIGHT_FLOOR and w.weights[2] == 1.0
+    draws = [w.draw(random.Random(7)) for _ in range(3)]
+    assert len(set(draws)) == 1
+    many = random.Random(1)
+    picked = [w.draw(many) for _ in range(2000)]
+    assert picked.count(0) > 10 * picked.count(1)
+
+
+def test_adaptive_search_is_deterministic_and_shifts_its_rounds():
+    """With adaptive weights the same seed gives the same plan, and the rounds are no longer
+    spread evenly: the weights at the end differ from the start's."""
+    trips, vehicles = random_instance(5, n_requests=30, n_vehicles=3, horizon=3600.0)
+    runs = [lns(seed=11, operator_weights="adaptive", weight_segment=10) for _ in range(2)]
+    a, b = (p(trips, vehicles, ORACLE, PARAMS) for p in runs)
+    assert a.schedules == b.schedules and a.objective == b.objective
+    st = runs[0].last_stats
+    assert set(st.weights) == set(DESTROY) and any(abs(v - 1.0) > 1e-9 for v in st.weights.values())
+    assert runs[0].last_stats.tries == runs[1].last_stats.tries
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2, 3])
+def test_initial_repair_leaves_no_rejected_request_insertable(seed):
+    """After the repair pass over the start plan no rejected request has a feasible
+    insertion into any vehicle (checked by the reference insertion), every schedule stays
+    feasible, and the pass inserted exactly the difference in served requests."""
+    trips, vehicles = random_instance(seed, n_requests=40, n_vehicles=3, horizon=3600.0)
+    start = InsertionPlanner(InsertionConfig(n_insert_max_v=1))(trips, vehicles, ORACLE, PARAMS)
+    by_id = {t.id: t for t in trips}
+    plans = [VehiclePlan.build(v, start.schedules[v.id], by_id, ORACLE, PARAMS) for v in vehicles]
+    state, ctx = PlanState.build(plans), Context.build(by_id, ORACLE, PARAMS)
+    inserted = repair_all(state, ctx, k=2, n_vehicles=len(vehicles))
+    assert len(state.where) == len(start.accepted) + inserted
+    for p in state.plans:
+        assert evaluate(p.vehicle, p.stops, by_id, ORACLE, PARAMS).feasible
+    for r in set(by_id) - set(state.where):
+        assert all(fast_best_insertion(p, by_id[r], by_id, ORACLE, PARAMS) is None for p in state.plans), r
+
+
+def test_initial_repair_counts_in_the_search():
+    """The search with the pass reports what it inserted; both plans pass the audit."""
+    trips, vehicles = random_instance(2, n_requests=40, n_vehicles=3, horizon=3600.0)
+    runs = {on: lns("from_insertion_1", initial_repair=on, max_iterations=20) for on in (True, False)}
+    results = {on: p(trips, vehicles, ORACLE, PARAMS) for on, p in runs.items()}
+    for r in results.values():
+        check_result(r, trips, vehicles)
+    assert runs[True].last_stats.initial_inserted > 0 and runs[False].last_stats.initial_inserted == 0
+
+
+def test_focused_seeds_sit_next_to_a_rejected_request():
+    """With focus on rejected requests the seed of a removal is accepted and no accepted
+    request lies nearer in earliest pick-up to some rejected one; without, any accepted."""
+    trips, vehicles = random_instance(4, n_requests=40, n_vehicles=2, horizon=3600.0)
+    start = InsertionPlanner(InsertionConfig(n_insert_max_v=1))(trips, vehicles, ORACLE, PARAMS)
+    by_id = {t.id: t for t in trips}
+    plans = [VehiclePlan.build(v, start.schedules[v.id], by_id, ORACLE, PARAMS) for v in vehicles]
+    state = PlanState.build(plans)
+    ctx = Context.build(by_id, ORACLE, PARAMS, focus_rejected=True)
+    rejected = [r for r in ctx.order if r not in state.where]
+    assert rejected and state.where
+    t = {r: by_id[r].earliest_pickup for r in by_id}
+    rng = random.Random(0)
+    for _ in range(30):
+        seed = pick_seed(rng, state, ctx)
+        assert seed in state.where
+        gaps = {r: min(abs(t[a] - t[r]) for a in state.where) for r in rejected}
+        assert any(abs(t[seed] - t[r]) == gaps[r] for r in rejected)
+    plain = Context.build(by_id, ORACLE, PARAMS)
+    assert {pick_seed(rng, state, plain) for _ in range(200)} == set(state.where)
 
 
 def test_deterministic_for_a_seed():

@@ -91,6 +91,12 @@ class LnsConfig:
         **_range(0, 1e9),
     )
     seed: int = _f(0, "seed of the search's random choices", **_range(0, 2**31 - 1))
+    initial_repair: bool = _f(
+        False,
+        "before the rounds, retry every rejected pre-booking once by regret insertion into the "
+        "start plan (FBO's windows reject requests that its final plan can still take; the first "
+        "rounds' retries find them too)",
+    )
     min_remove: int = _f(2, "fewest accepted requests removed per round", **_range(1, 10_000))
     max_remove: int = _f(6, "most accepted requests removed per round (>= min_remove)", **_range(1, 10_000))
     retry_rejected: int = _f(
@@ -111,6 +117,24 @@ class LnsConfig:
         "improve",
         "keep a round's plan only if it lowers the objective (improve), or also a worse one with "
         "probability exp(-increase / temperature) (annealing; the best plan is returned)",
+    )
+    focus: Literal["uniform", "rejected"] = _f(
+        "uniform",
+        "where the time, space and vehicle removals draw their seed request: any accepted one "
+        "(uniform), or the accepted one nearest in time to a random rejected pre-booking (rejected: "
+        "the rounds go to the hours where requests are still refused)",
+    )
+    operator_weights: Literal["uniform", "adaptive"] = _f(
+        "uniform",
+        "how a round draws its destroy operator: uniformly, or adaptive (ALNS: every "
+        "weight_segment rounds each operator's weight moves towards its recent success per round, "
+        "scored 3 for a new best plan and 1 for a kept round)",
+    )
+    weight_segment: int = _f(50, "operator_weights=adaptive: rounds between weight updates", **_range(1, 1e9))
+    weight_reaction: float = _f(
+        0.3,
+        "operator_weights=adaptive: share of a weight replaced by the last segment's score per round",
+        **_range(0, 1, lo_open=True),
     )
     temperature: float = _f(
         50.0, "acceptance=annealing: start temperature [€]", **_range(0, 1e9, lo_open=True)

@@ -3,11 +3,17 @@
 The seed study's offline planners fail at high pre-booking shares: Insertion (I) takes
 the requests one at a time and never revisits a decision; FBO optimises a window of
 batches at a time and cannot move a request across windows. The LNS starts from either
-plan (``operator.lns.start``) and repeats a *round*:
+plan (``operator.lns.start``). With ``initial_repair`` it first retries every rejected
+pre-booking once, by regret insertion into the start plan: FBO decides a request within
+its window, and its final plan can often still take the request (on a Manhattan day with
+200 vehicles at 75 % pre-booked, 231 of FBO's 1,286 rejected, in ~20 s; the first ~100
+rounds' retries find as many, so within 60 s or more of search the two end level, and
+the pass is off by default). Then it repeats a *round*:
 
-1. a destroy operator, drawn uniformly by the seeded RNG (see
+1. a destroy operator, drawn by the seeded RNG (see
    :mod:`~prebook_sumo.planning.offline.lns_ops`: random, by time, by space, by vehicle,
-   around a rejected pre-booking),
+   around a rejected pre-booking), uniformly or by adaptive weights
+   (``operator_weights``, see :class:`OperatorWeights`),
    removes between ``min_remove`` and ``max_remove`` accepted requests;
 2. the removed requests and the ``retry_rejected`` rejected pre-bookings nearest to them in
    time are reinserted by regret-k insertion over each request's nearest vehicles;
@@ -51,6 +57,7 @@ from prebook_sumo.planning.offline.lns_ops import (
     regret_insert,
     rejected_to_retry,
     remove,
+    repair_all,
 )
 from prebook_sumo.planning.offline.memo import MemoOracle
 from prebook_sumo.planning.schedule import Schedule
@@ -67,12 +74,61 @@ class LnsStats:
     start_served: int = 0
     start_objective: float = 0.0
     start_seconds: float = 0.0
+    initial_inserted: int = 0  # rejected pre-bookings the initial repair inserted
     search_seconds: float = 0.0
     iterations: int = 0
     accepted_rounds: int = 0
     improvements: int = 0
     tries: dict[str, int] = field(default_factory=dict)  # rounds per destroy operator
     wins: dict[str, int] = field(default_factory=dict)  # new best plans per destroy operator
+    weights: dict[str, float] = field(default_factory=dict)  # adaptive weights at the end
+
+
+WEIGHT_FLOOR = 0.05
+"""No adaptive weight falls below this (an operator that failed for a while keeps being
+tried: which neighbourhood pays changes as the plan improves)."""
+
+SCORE_BEST, SCORE_KEPT = 3.0, 1.0
+"""Adaptive weights: a round's score for a new best plan, and for a kept round that is not
+one (with ``improve`` acceptance every kept round lowers the objective)."""
+
+
+class OperatorWeights:
+    """Adaptive destroy-operator weights, the rule of Ropke and Pisinger's ALNS (2006).
+
+    Why: the operators do not pay alike, and which pays changes during a search. On a
+    whole Manhattan day most rounds find nothing, and a round costs the same whichever
+    operator drew it, so rounds drawn more often from the operators that recently found
+    better plans buy more per second. Every ``segment`` rounds each operator tried in the
+    segment moves its weight towards its mean score per round there (``reaction`` of the
+    way); untried ones keep theirs. Deterministic: the weights depend only on the rounds'
+    outcomes, and the draw is the seeded RNG's.
+    """
+
+    def __init__(self, names: Sequence[str], segment: int, reaction: float) -> None:
+        self.names = list(names)
+        self.weights = [1.0] * len(self.names)
+        self.segment, self.reaction = segment, reaction
+        self._score = [0.0] * len(self.names)
+        self._tries = [0] * len(self.names)
+        self._rounds = 0
+
+    def draw(self, rng: random.Random) -> int:
+        return rng.choices(range(len(self.names)), weights=self.weights)[0]
+
+    def record(self, k: int, score: float) -> None:
+        self._score[k] += score
+        self._tries[k] += 1
+        self._rounds += 1
+        if self._rounds % self.segment:
+            return
+        r = self.reaction
+        for m, n in enumerate(self._tries):
+            if n:
+                mean = self._score[m] / n
+                self.weights[m] = max(WEIGHT_FLOOR, (1 - r) * self.weights[m] + r * mean)
+        self._score = [0.0] * len(self.names)
+        self._tries = [0] * len(self.names)
 
 
 class LnsPlanner:
@@ -108,7 +164,7 @@ class LnsPlanner:
         memo = MemoOracle(oracle)  # the search's legs; the final audit uses ``oracle``
         plans = [VehiclePlan.build(v, first.schedules[v.id], by_id, memo, params) for v in vehicles]
         state = PlanState.build(plans)
-        ctx = Context.build(by_id, memo, params)
+        ctx = Context.build(by_id, memo, params, focus_rejected=self.config.focus == "rejected")
         best = [p.stops for p in state.plans]
         best_objective = state.objective
         self._search(state, ctx, stats, best, best_objective)
@@ -129,14 +185,30 @@ class LnsPlanner:
         c = self.config
         rng = random.Random(c.seed)
         names = sorted(DESTROY)
+        weights = (
+            OperatorWeights(names, c.weight_segment, c.weight_reaction)
+            if c.operator_weights == "adaptive"
+            else None
+        )
         temperature = c.temperature
         deadline = time.perf_counter() + c.time_limit
         last_best = 0
+        if c.initial_repair and c.max_iterations and c.time_limit:
+            state.begin()
+            stats.initial_inserted = repair_all(state, ctx, c.regret_k, c.candidate_vehicles)
+            if state.objective < best_objective - IMPROVEMENT_EPS:
+                best_objective = state.objective
+                best[:] = [p.stops for p in state.plans]
+            else:  # nothing inserted (an insertion always lowers the objective by ~P)
+                state.rollback()
         while stats.iterations < c.max_iterations and time.perf_counter() < deadline:
+            if weights:
+                stats.weights = dict(zip(names, weights.weights, strict=True))
             if c.max_stall and stats.iterations - last_best >= c.max_stall:
                 break
             stats.iterations += 1
-            name = rng.choice(names)
+            k = weights.draw(rng) if weights else names.index(rng.choice(names))
+            name = names[k]
             q = rng.randint(c.min_remove, c.max_remove)
             stats.tries[name] = stats.tries.get(name, 0) + 1
             before = state.objective
@@ -146,6 +218,8 @@ class LnsPlanner:
             asked = [r for r in picked if r not in state.where and r not in removed]  # rejected seeds
             pool = asked + removed + rejected_to_retry(state, ctx, [*asked, *removed], c.retry_rejected)
             if not pool:
+                if weights:
+                    weights.record(k, 0.0)
                 continue
             regret_insert(state, ctx, pool, c.regret_k, c.candidate_vehicles)
             increase = state.objective - before
@@ -158,9 +232,14 @@ class LnsPlanner:
                 keep = increase < -IMPROVEMENT_EPS
             if not keep:
                 state.rollback()
+                if weights:
+                    weights.record(k, 0.0)
                 continue
             stats.accepted_rounds += 1
-            if state.objective < best_objective - IMPROVEMENT_EPS:
+            new_best = state.objective < best_objective - IMPROVEMENT_EPS
+            if weights:
+                weights.record(k, SCORE_BEST if new_best else SCORE_KEPT)
+            if new_best:
                 best_objective = state.objective
                 best[:] = [p.stops for p in state.plans]
                 last_best = stats.iterations

@@ -54,10 +54,15 @@ class Context:
     rank: Mapping[RequestId, int]
     oracle: NetworkOracle
     params: ServiceParams
+    focus_rejected: bool = False  # seeds of time/space/vehicle removal near a rejected request
 
     @classmethod
     def build(
-        cls, trips: Mapping[RequestId, TripSpec], oracle: NetworkOracle, params: ServiceParams
+        cls,
+        trips: Mapping[RequestId, TripSpec],
+        oracle: NetworkOracle,
+        params: ServiceParams,
+        focus_rejected: bool = False,
     ) -> Context:
         order = tuple(sorted(trips, key=lambda r: (trips[r].earliest_pickup, r)))
         return cls(
@@ -67,6 +72,7 @@ class Context:
             {r: i for i, r in enumerate(order)},
             oracle,
             params,
+            focus_rejected,
         )
 
 
@@ -187,17 +193,31 @@ def _nearest_in_time(
     return out
 
 
+def pick_seed(rng: random.Random, state: PlanState, ctx: Context) -> RequestId:
+    """The accepted request a time, space or vehicle removal is built around: any one, or
+    with ``ctx.focus_rejected`` the one nearest in earliest pick-up to a random rejected
+    request (so the rounds go where requests are still refused: on a Manhattan day most
+    hours have none, the peak hours most). ``state.where`` must not be empty."""
+    if ctx.focus_rejected:
+        rejected = [r for r in ctx.order if r not in state.where]
+        if rejected:
+            near = _nearest_in_time(ctx, rng.choice(rejected), state.where.__contains__, 2)
+            if len(near) == 2:
+                return near[1]
+    return rng.choice(list(state.where))
+
+
 def remove_by_time(rng: random.Random, state: PlanState, ctx: Context, q: int) -> list[RequestId]:
     if not state.where:
         return []
-    seed = rng.choice(list(state.where))
+    seed = pick_seed(rng, state, ctx)
     return _nearest_in_time(ctx, seed, state.where.__contains__, q)
 
 
 def remove_by_space(rng: random.Random, state: PlanState, ctx: Context, q: int) -> list[RequestId]:
     if not state.where:
         return []
-    seed = rng.choice(list(state.where))
+    seed = pick_seed(rng, state, ctx)
     return [seed, *nearest_in_space(state, ctx, seed, q - 1)]
 
 
@@ -232,7 +252,7 @@ def nearest_in_space(state: PlanState, ctx: Context, seed: RequestId, n: int) ->
 def remove_by_vehicle(rng: random.Random, state: PlanState, ctx: Context, q: int) -> list[RequestId]:
     if not state.where:
         return []
-    seed = rng.choice(list(state.where))
+    seed = pick_seed(rng, state, ctx)
     out = _run_of(state, state.where[seed], seed, (q + 1) // 2)
     # a second vehicle that serves a request at about the seed's time
     other = _nearest_in_time(ctx, seed, lambda r: state.where.get(r, -1) not in (-1, state.where[seed]), 2)
@@ -352,3 +372,11 @@ def regret_insert(state: PlanState, ctx: Context, pool: Sequence[RequestId], k: 
                 else:
                     o[i] = ins
     return inserted
+
+
+def repair_all(state: PlanState, ctx: Context, k: int, n_vehicles: int) -> int:
+    """Retry every rejected request once, by regret-k insertion over its ``n_vehicles``
+    nearest vehicles; return how many were inserted. Afterwards no rejected request has a
+    feasible insertion into any of those vehicles (the repair stops only when none is
+    left), so with ``n_vehicles`` >= the fleet the plan is insertion-maximal."""
+    return regret_insert(state, ctx, [r for r in ctx.order if r not in state.where], k, n_vehicles)
