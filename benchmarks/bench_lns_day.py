@@ -40,7 +40,14 @@ COLUMNS = [
     *("planner", "config", "overrides", "seed", "n_requests", "n_vehicles", "served"),
     *("objective_eur", "planning_s", "start", "start_served", "start_objective_eur"),
     *("start_s", "search_s", "search_cpu_s", "rounds", "improvements", "lns_seed"),
-    *("lns_overrides", "initial_inserted", "rounds_by_operator", "wins_by_operator", "weights_at_end"),
+    *(
+        "budget_clock",
+        "lns_overrides",
+        "initial_inserted",
+        "rounds_by_operator",
+        "wins_by_operator",
+        "weights_at_end",
+    ),
 ]
 
 
@@ -87,6 +94,14 @@ def main(argv: list[str] | None = None) -> None:
         type=float,
         help="LNS: total planning budget [s]; the search gets it less the start plan's runtime "
         f"and {MARGIN:g} s for the search's set-up and the final audit (overrides --lns-time-limit)",
+    )
+    ap.add_argument(
+        "--budget-clock",
+        choices=("wall", "cpu"),
+        default="wall",
+        help="what --lns-time-limit / --planning-limit count for the search: wall seconds, or "
+        "the process's CPU seconds (on a shared machine: the rounds an idle core does in that "
+        "wall time; the start plan's runtime is its recorded wall time either way)",
     )
     ap.add_argument("--lns-iterations", type=int, default=1_000_000)
     ap.add_argument("--lns-seed", type=int, default=0)
@@ -160,7 +175,8 @@ def main(argv: list[str] | None = None) -> None:
                 seed=args.lns_seed,
                 **{k: _typed(types[k], v) for k, v in extra.items()},
             )
-            planner = LnsPlanner(config, Replay(starts[first], first))
+            clock = time.process_time if args.budget_clock == "cpu" else time.perf_counter
+            planner = LnsPlanner(config, Replay(starts[first], first), budget_clock=clock)
             c0 = time.process_time()
             result = planner(trips, vehicles, oracle, params)
             cpu = time.process_time() - c0
@@ -180,6 +196,7 @@ def main(argv: list[str] | None = None) -> None:
                     "rounds": st.iterations,
                     "improvements": st.improvements,
                     "lns_seed": args.lns_seed,
+                    "budget_clock": args.budget_clock,
                     "lns_overrides": " ".join(args.lns_set),
                     "initial_inserted": st.initial_inserted,
                     "rounds_by_operator": " ".join(f"{k}={v}" for k, v in sorted(st.tries.items())),

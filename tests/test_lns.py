@@ -175,6 +175,18 @@ def test_focused_seeds_sit_next_to_a_rejected_request():
     assert {pick_seed(rng, state, plain) for _ in range(200)} == set(state.where)
 
 
+def test_budget_counts_on_the_given_clock():
+    """time_limit is measured on the planner's budget clock (wall time unless a benchmark
+    passes another, e.g. CPU time): a clock that ticks once per reading stops the search
+    after time_limit - 1 rounds, whatever the wall time."""
+    ticks = itertools.count()
+    trips, vehicles = random_instance(3, n_requests=30, n_vehicles=3, horizon=3600.0)
+    config = replace(SEARCH, time_limit=10.0, max_iterations=1_000_000, max_stall=0)
+    planner = LnsPlanner(config, STARTS["from_insertion"](), budget_clock=lambda: float(next(ticks)))
+    check_result(planner(trips, vehicles, ORACLE, PARAMS), trips, vehicles)
+    assert planner.last_stats.iterations == 9
+
+
 def test_deterministic_for_a_seed():
     """The same seed gives the same plan; the run is bounded by iterations, not time."""
     trips, vehicles = random_instance(5, n_requests=30, n_vehicles=3, horizon=3600.0)

@@ -41,7 +41,7 @@ from __future__ import annotations
 import math
 import random
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
 from prebook_sumo.config import LnsConfig
@@ -135,9 +135,18 @@ class LnsPlanner:
     """The LNS behind the :class:`~prebook_sumo.planning.interfaces.PrebookingPlanner`
     interface; ``start`` computes the plan it improves (I or FBO)."""
 
-    def __init__(self, config: LnsConfig, start: PrebookingPlanner) -> None:
+    def __init__(
+        self,
+        config: LnsConfig,
+        start: PrebookingPlanner,
+        budget_clock: Callable[[], float] = time.perf_counter,
+    ) -> None:
+        """``budget_clock`` measures ``time_limit``: wall time by default (what a user
+        waits for); a benchmark on a shared machine passes ``time.process_time`` so that
+        the budget buys the rounds an idle core would do in that wall time."""
         self.config = config
         self.start = start
+        self.budget_clock = budget_clock
         self.last_stats = LnsStats()
 
     def __repr__(self) -> str:
@@ -191,7 +200,8 @@ class LnsPlanner:
             else None
         )
         temperature = c.temperature
-        deadline = time.perf_counter() + c.time_limit
+        clock = self.budget_clock
+        deadline = clock() + c.time_limit
         last_best = 0
         if c.initial_repair and c.max_iterations and c.time_limit:
             state.begin()
@@ -201,7 +211,7 @@ class LnsPlanner:
                 best[:] = [p.stops for p in state.plans]
             else:  # nothing inserted (an insertion always lowers the objective by ~P)
                 state.rollback()
-        while stats.iterations < c.max_iterations and time.perf_counter() < deadline:
+        while stats.iterations < c.max_iterations and clock() < deadline:
             if weights:
                 stats.weights = dict(zip(names, weights.weights, strict=True))
             if c.max_stall and stats.iterations - last_best >= c.max_stall:
