@@ -142,6 +142,12 @@ class LnsConfig:
     cooling: float = _f(
         0.999, "acceptance=annealing: temperature factor per round", **_range(0, 1, lo_open=True)
     )
+    kernel: Literal["compiled", "python"] = _f(
+        "compiled",
+        "local insertion check of the repair: compiled (numba; the check was half of a round's "
+        "time on a Manhattan day) or python (the reference); both choose the same insertions bit "
+        "for bit; compiled needs a SUMO net with a row store (or a small net), else python runs",
+    )
 
 
 @dataclass(frozen=True)

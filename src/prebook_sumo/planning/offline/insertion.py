@@ -91,6 +91,9 @@ class VehiclePlan:
     _suffix_objective: dict[int, float] = field(default_factory=dict)
     starts: list[float] = field(default_factory=list)  # service start of each stop
     _sums: PlanSums | None = None
+    # the compiled local check's arrays of this plan (local_kernel.PlanArrays), built on
+    # first use: plans are replaced, never changed in place
+    compiled: object = field(default=None, repr=False, compare=False)
 
     @classmethod
     def build(

@@ -164,7 +164,9 @@ class LnsPlanner:
         memo = MemoOracle(oracle)  # the search's legs; the final audit uses ``oracle``
         plans = [VehiclePlan.build(v, first.schedules[v.id], by_id, memo, params) for v in vehicles]
         state = PlanState.build(plans)
-        ctx = Context.build(by_id, memo, params, focus_rejected=self.config.focus == "rejected")
+        ctx = Context.build(
+            by_id, memo, params, focus_rejected=self.config.focus == "rejected", kernel=self.config.kernel
+        )
         best = [p.stops for p in state.plans]
         best_objective = state.objective
         self._search(state, ctx, stats, best, best_objective)

@@ -37,6 +37,7 @@ from prebook_sumo.model import RequestId, ServiceParams, StopKind, TripSpec
 from prebook_sumo.network.oracle import NetworkOracle
 from prebook_sumo.planning.offline.insertion import VehiclePlan
 from prebook_sumo.planning.offline.local_insert import local_best_insertion
+from prebook_sumo.planning.offline.local_kernel import NetLegs, compiled_best_insertion
 from prebook_sumo.planning.schedule import Insertion
 
 SPACE_WINDOW = 1800.0
@@ -55,6 +56,7 @@ class Context:
     oracle: NetworkOracle
     params: ServiceParams
     focus_rejected: bool = False  # seeds of time/space/vehicle removal near a rejected request
+    legs: NetLegs | None = None  # the compiled local check's network, None: the Python check
 
     @classmethod
     def build(
@@ -63,7 +65,10 @@ class Context:
         oracle: NetworkOracle,
         params: ServiceParams,
         focus_rejected: bool = False,
+        kernel: str = "python",
     ) -> Context:
+        """The context of one search; ``kernel="compiled"`` checks insertions with the
+        compiled walk where ``oracle`` allows (:meth:`NetLegs.of`)."""
         order = tuple(sorted(trips, key=lambda r: (trips[r].earliest_pickup, r)))
         return cls(
             trips,
@@ -73,6 +78,7 @@ class Context:
             oracle,
             params,
             focus_rejected,
+            NetLegs.of(oracle) if kernel == "compiled" else None,
         )
 
 
@@ -124,8 +130,9 @@ class PlanState:
         self._changed.append(i)
 
     def best_insertion(self, i: int, trip: TripSpec, ctx: Context) -> Insertion | None:
-        """:func:`local_best_insertion` of ``trip`` into vehicle ``i``'s current plan, memoised
-        per plan object (plans are never changed in place, only replaced)."""
+        """:func:`local_best_insertion` of ``trip`` into vehicle ``i``'s current plan (or its
+        compiled twin, the same insertion), memoised per plan object (plans are never
+        changed in place, only replaced)."""
         plan = self.plans[i]
         recent = self._insertions.setdefault(i, [])
         memo = next((m for p, m in recent if p is plan), None)
@@ -133,7 +140,12 @@ class PlanState:
             memo = {}
             recent[:] = [(plan, memo), *recent[:1]]
         if trip.id not in memo:
-            memo[trip.id] = local_best_insertion(plan, trip, ctx.trips, ctx.oracle, ctx.params)
+            if ctx.legs is None:
+                memo[trip.id] = local_best_insertion(plan, trip, ctx.trips, ctx.oracle, ctx.params)
+            else:
+                memo[trip.id] = compiled_best_insertion(
+                    plan, trip, ctx.trips, ctx.oracle, ctx.params, ctx.legs
+                )
         return memo[trip.id]
 
     def nearest(self, trip: TripSpec, ctx: Context, n: int) -> list[int]:

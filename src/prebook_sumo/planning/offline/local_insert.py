@@ -77,6 +77,21 @@ def local_best_insertion(
     if best is None:
         return None
     _, i, j = best
+    return insertion_at(plan, trip, i, j, trips, oracle, params)
+
+
+def insertion_at(
+    plan: VehiclePlan,
+    trip: TripSpec,
+    i: int,
+    j: int,
+    trips: Mapping[RequestId, TripSpec],
+    oracle: NetworkOracle,
+    params: ServiceParams,
+) -> Insertion:
+    """The insertion of ``trip`` with its pick-up before stop ``i`` and its drop-off before
+    stop ``j`` of ``plan``, evaluated on the whole schedule (the candidate the local check
+    chose: its refusal there is a bug)."""
     pickup, dropoff = stops_for(trip)
     stops = plan.stops
     schedule: Schedule = (*stops[:i], pickup, *stops[i:j], dropoff, *stops[j:])

@@ -1,0 +1,166 @@
+"""The compiled local insertion check chooses the Python check's insertion bit for bit, on
+the demo net with hourly factors that change within the plans and a leg overhead, and the
+LNS searches identically with either."""
+
+from __future__ import annotations
+
+import random
+from dataclasses import replace
+
+import pytest
+
+from prebook_sumo.config import InsertionConfig, LnsConfig
+from prebook_sumo.model import EndConstraint, Position, Request, RequestKind, VehicleState
+from prebook_sumo.network.oracle import SumoNetwork, TravelTimeFactors
+from prebook_sumo.planning.offline import local_kernel
+from prebook_sumo.planning.offline.insertion import InsertionPlanner, VehiclePlan
+from prebook_sumo.planning.offline.lns import LnsPlanner
+from prebook_sumo.planning.offline.local_insert import candidates, local_best_insertion
+from prebook_sumo.planning.offline.local_kernel import NetLegs, compiled_best_insertion, compiled_choice
+from prebook_sumo.planning.offline.memo import MemoOracle
+from prebook_sumo.planning.schedule import make_trip
+
+from conftest import DEMO_NET
+from fakes import PARAMS, PlaneOracle
+
+FACTORS = TravelTimeFactors(tuple((1.0, 1.9, 0.6, 1.4, 0.8, 2.2)[h % 6] for h in range(24)))
+"""Up and down from hour to hour (a later departure can arrive earlier)."""
+
+# tight windows so that the plans' hours change within a few stops
+TIGHT = replace(PARAMS, max_wait=420.0, boarding_time=30.0)
+
+
+@pytest.fixture(scope="module", params=["memory", "store"])
+def net(request, tmp_path_factory):
+    """The demo net with hourly factors and a leg overhead; its rows all in memory (a small
+    net) or read from a row store (the production case)."""
+    net = SumoNetwork(DEMO_NET, FACTORS, leg_overhead=2.5)
+    if request.param == "store":
+        net.use_row_cache(tmp_path_factory.mktemp("rows"))
+        assert net._store is not None
+    return net
+
+
+def _positions(net: SumoNetwork, rng: random.Random, k: int) -> list[Position]:
+    """``k`` positions, some on one edge (legs ahead and behind on it) and some equal."""
+    out: list[Position] = []
+    while len(out) < k:
+        e = net.edge_ids[rng.randrange(len(net.edge_ids))]
+        length = net.edge_length(e)
+        out += [Position(e, round(rng.uniform(0, length), 2)) for _ in range(rng.choice((1, 1, 2, 3)))]
+    return out[:k]
+
+
+def _instance(net: SumoNetwork, seed: int, n_requests: int, n_vehicles: int, params=TIGHT):
+    """Requests over three hours around hour changes, on a pool of positions (so stops
+    share positions), some vehicles with an end constraint."""
+    rng = random.Random(seed)
+    pool = _positions(net, rng, 30)
+    memo = MemoOracle(net)
+    reqs = []
+    for k in range(n_requests):
+        o, d = rng.sample(pool, 2)
+        t = round(rng.choice((3600.0, 7200.0, 10_800.0)) + rng.uniform(-2400, 1200))
+        reqs.append(Request(f"r{k:03d}", RequestKind.PREBOOKED, 0.0, t, o, d))
+    trips = {r.id: make_trip(r, memo, params) for r in reqs}
+    vehicles = []
+    for k in range(n_vehicles):
+        v = VehicleState(f"v{k}", rng.choice(pool), 0.0)
+        if k % 2:
+            end = EndConstraint(rng.choice(pool), rng.uniform(4 * 3600, 5 * 3600))
+            v = replace(v, end_constraint=end)
+        vehicles.append(v)
+    return trips, vehicles, memo
+
+
+def _plans(net: SumoNetwork, seed: int, n_requests: int = 70, n_vehicles: int = 3, params=TIGHT):
+    """Whole plans of I, and each cut at a random stop (passengers on board), with the
+    requests they do not serve."""
+    trips, vehicles, memo = _instance(net, seed, n_requests, n_vehicles, params)
+    rng = random.Random(seed)
+    planned = list(trips.values())[: n_requests * 3 // 4]
+    result = InsertionPlanner(InsertionConfig(n_insert_max_v=n_vehicles))(planned, vehicles, memo, params)
+    plans = []
+    for v in vehicles:
+        plan = VehiclePlan.build(v, result.schedules[v.id], trips, memo, params)
+        plans.append(plan)
+        if len(plan.stops) > 4:
+            k = rng.randrange(1, len(plan.stops) - 1)
+            plans.append(VehiclePlan.build(plan.states[k], plan.stops[k:], trips, memo, params))
+    others = [t for t in trips.values() if t.id not in result.accepted]
+    return plans, trips, others, memo
+
+
+def test_the_compiled_check_applies_to_a_sumo_net_only(net):
+    """A memo over a SUMO net gets the compiled check; the plane and the bare net do not."""
+    assert NetLegs.of(MemoOracle(net)) is not None
+    assert NetLegs.of(net) is None
+    assert NetLegs.of(MemoOracle(PlaneOracle())) is None
+
+
+@pytest.mark.parametrize("seed", range(12))
+def test_compiled_choice_is_the_python_choice(net, seed):
+    """The same (i, j) and the same bits of the objective change as min(candidates), for
+    every request not served, into whole and cut plans."""
+    plans, trips, others, memo = _plans(net, seed)
+    legs = NetLegs.of(memo)
+    assert legs is not None
+    checked = found = 0
+    for plan in plans:
+        for trip in others:
+            ref = min(candidates(plan, trip, trips, memo, TIGHT), default=None)
+            got = compiled_choice(plan, trip, trips, memo, TIGHT, legs)
+            assert (got is None) == (ref is None), (plan.vehicle.id, trip.id)
+            if ref is not None:
+                assert got[1:] == ref[1:], (plan.vehicle.id, trip.id)
+                assert got[0].hex() == ref[0].hex(), (plan.vehicle.id, trip.id)
+                found += 1
+            checked += 1
+    assert checked and found  # feasible insertions were exercised
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_compiled_best_insertion_is_the_python_one(net, seed):
+    """The returned insertion (schedule, evaluation, delta) equals local_best_insertion's."""
+    plans, trips, others, memo = _plans(net, 50 + seed, params=PARAMS)
+    legs = NetLegs.of(memo)
+    for plan in plans:
+        for trip in others:
+            ref = local_best_insertion(plan, trip, trips, memo, PARAMS)
+            got = compiled_best_insertion(plan, trip, trips, memo, PARAMS, legs)
+            assert got == ref
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_lns_with_the_compiled_check_is_the_lns_with_python(net, seed, monkeypatch):
+    """The same rounds, plan and objective with kernel compiled and python, for a fixed
+    seed and number of rounds on the demo net; the compiled check did run."""
+    trips, vehicles, _ = _instance(net, 300 + seed, n_requests=90, n_vehicles=5, params=PARAMS)
+    calls = []
+    real = local_kernel._best
+
+    def counted(*args):
+        calls.append(1)
+        return real(*args)
+
+    monkeypatch.setattr(local_kernel, "_best", counted)
+
+    def plan(kernel: str):
+        config = LnsConfig(
+            time_limit=3600.0, max_iterations=80, seed=seed, candidate_vehicles=3, kernel=kernel
+        )
+        planner = LnsPlanner(config, InsertionPlanner(InsertionConfig(n_insert_max_v=2)))
+        return planner(list(trips.values()), vehicles, net, PARAMS), planner.last_stats
+
+    fast, fast_stats = plan("compiled")
+    assert calls  # the compiled check chose the insertions
+    n_calls = len(calls)
+    slow, slow_stats = plan("python")
+    assert len(calls) == n_calls  # and the python run did not use it
+    assert fast.schedules == slow.schedules
+    assert fast.objective == slow.objective
+    assert (fast_stats.accepted_rounds, fast_stats.improvements) == (
+        slow_stats.accepted_rounds,
+        slow_stats.improvements,
+    )
+    assert fast_stats.improvements > 0  # the search did change the plan
