@@ -10,7 +10,7 @@ from dataclasses import replace
 import pytest
 
 from prebook_sumo.config import InsertionConfig, LnsConfig
-from prebook_sumo.model import EndConstraint, Position, Request, RequestKind, VehicleState
+from prebook_sumo.model import EndConstraint, Position, Request, RequestKind, StopKind, VehicleState
 from prebook_sumo.network.oracle import SumoNetwork, TravelTimeFactors
 from prebook_sumo.planning.offline import local_kernel
 from prebook_sumo.planning.offline.insertion import InsertionPlanner, VehiclePlan
@@ -164,3 +164,48 @@ def test_lns_with_the_compiled_check_is_the_lns_with_python(net, seed, monkeypat
         slow_stats.improvements,
     )
     assert fast_stats.improvements > 0  # the search did change the plan
+
+
+def _slow_nearest(state, trip, ctx, n):
+    """The rule in Python: every vehicle timed at every call, ties by index."""
+    o, t_e = trip.request.origin, trip.earliest_pickup
+    key = [(ctx.oracle.travel_time(p.expected_position(t_e), o, t_e), i) for i, p in enumerate(state.plans)]
+    return [i for _, i in sorted(key)[:n]]
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_compiled_nearest_vehicles_follow_changes_and_rollbacks(net, seed):
+    """After any sequence of plan changes and rollbacks the compiled nearest vehicles are
+    the Python rule's, with the same times bit for bit."""
+    from prebook_sumo.planning.offline.lns_ops import Context, PlanState
+
+    plans, trips, _, memo = _plans(net, 200 + seed, n_vehicles=6)
+    plans = [p for p in plans if p.vehicle.time == 0.0]  # whole days only (no request twice)
+    ctx = Context.build(trips, memo, TIGHT, kernel="compiled")
+    assert ctx.legs is not None
+    state = PlanState.build(list(plans))
+    rng = random.Random(seed)
+    asked = list(trips.values())
+
+    def check():
+        for trip in rng.sample(asked, 5):
+            assert state.nearest(trip, ctx, 3) == _slow_nearest(state, trip, ctx, 3)
+            times = state._fleet.times_to(trip, ctx.legs)
+            o, t_e = trip.request.origin, trip.earliest_pickup
+            assert times.tolist() == [memo.travel_time(p.expected_position(t_e), o, t_e) for p in state.plans]
+
+    for _ in range(40):
+        state.begin()
+        for _ in range(rng.randint(1, 3)):  # take a random request out of a random vehicle
+            i = rng.randrange(len(state.plans))
+            picks = [s.request_id for s in state.plans[i].stops if s.kind is StopKind.PICKUP]
+            if picks:
+                gone = rng.choice(picks)
+                stops = tuple(s for s in state.plans[i].stops if s.request_id != gone)
+                new = VehiclePlan.build_if_feasible(state.plans[i].vehicle, stops, trips, memo, TIGHT)
+                if new is not None:
+                    state.set_plan(i, new)
+            check()
+        if rng.random() < 0.6:
+            state.rollback()
+        check()

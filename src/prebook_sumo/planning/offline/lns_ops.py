@@ -30,14 +30,21 @@ import bisect
 import heapq
 import random
 from array import array
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
+
+import numpy as np
 
 from prebook_sumo.model import RequestId, ServiceParams, StopKind, TripSpec
 from prebook_sumo.network.oracle import NetworkOracle
 from prebook_sumo.planning.offline.insertion import VehiclePlan
 from prebook_sumo.planning.offline.local_insert import local_best_insertion
-from prebook_sumo.planning.offline.local_kernel import NetLegs, compiled_best_insertion
+from prebook_sumo.planning.offline.local_kernel import (
+    FleetPositions,
+    NetLegs,
+    PlanArrays,
+    compiled_best_insertion,
+)
 from prebook_sumo.planning.schedule import Insertion
 
 SPACE_WINDOW = 1800.0
@@ -105,6 +112,9 @@ class PlanState:
     # only for the vehicles changed since (each round changes a few of hundreds)
     _changed: list[int] = field(default_factory=list)
     _near: dict[RequestId, tuple[int, array[float]]] = field(default_factory=dict)
+    # with the compiled check: every vehicle's states, synchronised up to _changed[:_fleet_seen]
+    _fleet: FleetPositions | None = None
+    _fleet_seen: int = 0
 
     @classmethod
     def build(cls, plans: list[VehiclePlan]) -> PlanState:
@@ -151,6 +161,8 @@ class PlanState:
     def nearest(self, trip: TripSpec, ctx: Context, n: int) -> list[int]:
         """The ``n`` vehicles closest to ``trip``'s origin by expected position at its
         earliest pick-up, ties by index (see :func:`nearest_vehicles`)."""
+        if ctx.legs is not None:
+            return self._nearest_compiled(trip, ctx, n, ctx.legs)
         origin, t_e = trip.request.origin, trip.earliest_pickup
         tt, plans = ctx.oracle.travel_time, self.plans
         cached = self._near.get(trip.id)
@@ -162,6 +174,20 @@ class PlanState:
                 times[i] = tt(plans[i].expected_position(t_e), origin, t_e)
         self._near[trip.id] = (len(self._changed), times)
         return heapq.nsmallest(n, range(len(plans)), key=times.__getitem__)  # stable: ties by index
+
+    def _nearest_compiled(self, trip: TripSpec, ctx: Context, n: int, legs: NetLegs) -> list[int]:
+        """:meth:`nearest` with the times of the whole fleet from one compiled call (the same
+        times: see :class:`FleetPositions`); a stable sort keeps the ties by index."""
+        if self._fleet is None:
+            self._fleet = FleetPositions(len(self.plans))
+            todo: Iterable[int] = range(len(self.plans))
+        else:
+            todo = set(self._changed[self._fleet_seen :])
+        for i in todo:
+            self._fleet.set(i, PlanArrays.of(self.plans[i], ctx.trips, ctx.oracle, legs))
+        self._fleet_seen = len(self._changed)
+        times = self._fleet.times_to(trip, legs)
+        return [int(i) for i in np.argsort(times, kind="stable")[:n]]
 
     def rollback(self) -> None:
         for i, plan in self._undo.items():

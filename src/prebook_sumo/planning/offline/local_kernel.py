@@ -50,12 +50,12 @@ from prebook_sumo.planning.offline.local_insert import insertion_at
 from prebook_sumo.planning.offline.memo import MemoOracle
 from prebook_sumo.planning.schedule import TIME_EPS, Insertion
 
-__all__ = ["NetLegs", "PlanArrays", "compiled_best_insertion", "compiled_choice"]
+__all__ = ["FleetPositions", "NetLegs", "PlanArrays", "compiled_best_insertion", "compiled_choice"]
 
 # rows of NetLegs.edges
 _LENGTH, _SPEED, _WAIT, _TIME, _LOOP_T, _LOOP_D = range(6)
 # rows of PlanArrays.f (indexed by state k = 0..n, or by stop k = 0..n-1)
-_ST_TIME, _SUM_D, _SUM_L, _ST_X, _START, _MIN_LATEST, _LEG_T, _LEG_D = range(8)
+_ST_TIME, _SUM_D, _SUM_L, _ST_X, _START, _MIN_LATEST, _LEG_T, _LEG_D, _ARRIVAL = range(9)
 # rows of PlanArrays.i
 _ST_E, _KIND, _SLOT, _LOAD, _LEG_SAME = range(5)
 
@@ -77,6 +77,7 @@ class NetLegs:
         self.factors = np.asarray(net.factors.hourly, dtype=np.float64)
         self.overhead = float(net.leg_overhead)
         self._trips: dict[RequestId, tuple[np.ndarray, np.ndarray]] = {}
+        self._params: tuple[ServiceParams, np.ndarray] | None = None
 
     @classmethod
     def of(cls, oracle: NetworkOracle) -> NetLegs | None:
@@ -124,6 +125,13 @@ class NetLegs:
             got = self._trips[trip.id] = (qf, qi)
         return got
 
+    def params(self, params: ServiceParams) -> np.ndarray:
+        """The kernel's parameters (kept for the last ``params`` asked: one per search)."""
+        if self._params is None or self._params[0] is not params:
+            par = [params.boarding_time, params.c_dis_per_m, params.c_vot_per_s, params.penalty, TIME_EPS]
+            self._params = (params, np.array([*par, self.overhead], dtype=np.float64))
+        return self._params[1]
+
 
 @dataclass(frozen=True)
 class PlanArrays:
@@ -133,10 +141,11 @@ class PlanArrays:
     and lateness (:class:`~prebook_sumo.planning.offline.insertion.PlanSums`), position
     (edge, offset), and the load; per stop ``k`` its kind, request slot, service start, the
     smallest latest pick-up of the pick-ups from it on, and its plan leg from state ``k``
-    (free time, distance, equal positions); column ``n`` holds the leg from the last stop
-    to the end constraint. ``slot_f`` / ``slot_i``: per request of the plan its earliest
-    and latest pick-up, maximum ride time, pick-up time in the plan, and the indices of its
-    pick-up (-1: on board at the start) and drop-off stops. ``end``: end edge (-1: none),
+    (free time, distance, equal positions) and its arrival; column ``n`` holds the leg from
+    the last stop to the end constraint (and an infinite arrival). ``slot_f`` / ``slot_i``:
+    per request of the plan its earliest and latest pick-up, maximum ride time, pick-up time
+    in the plan, and the indices of its pick-up (-1: on board at the start) and drop-off
+    stops. ``end``: end edge (-1: none),
     end offset, latest arrival and the plan's drive to it."""
 
     f: np.ndarray
@@ -163,7 +172,7 @@ class PlanArrays:
             slot[ob.request_id] = len(s_f)
             s_f.append([trip.earliest_pickup, trip.latest_pickup, trip.max_ride_time, ob.pickup_time])
             s_i.append([-1, -1])
-        f = np.full((8, n + 1), np.nan)
+        f = np.full((9, n + 1), np.nan)
         i = np.zeros((5, n + 1), dtype=np.int64)
         pos = plan.vehicle.position
         i[_ST_E, 0], f[_ST_X, 0] = index(pos.edge), pos.offset
@@ -185,6 +194,8 @@ class PlanArrays:
         f[_SUM_D] = sums.distance
         f[_SUM_L] = sums.lateness
         f[_START, :n] = plan.starts
+        f[_ARRIVAL, :n] = plan.arrivals
+        f[_ARRIVAL, n] = math.inf
         i[_LOAD] = plan.loads
         slot_f = np.array(s_f, dtype=np.float64).reshape(-1, 4).T.copy()
         slot_i = np.array(s_i, dtype=np.int64).reshape(-1, 2).T.copy()
@@ -206,6 +217,40 @@ class PlanArrays:
         return arrays
 
 
+class FleetPositions:
+    """Every vehicle's states (arrival at each stop, position after it) in padded rows, for
+    the nearest vehicles of a request: the travel time from each vehicle's expected position
+    at the request's earliest pick-up (:meth:`VehiclePlan.expected_position`) to its origin,
+    as the memo gives it, for the whole fleet in one compiled call. A row is rewritten when
+    its vehicle's plan is replaced (:meth:`set`)."""
+
+    def __init__(self, n_vehicles: int) -> None:
+        self.arrivals = np.full((n_vehicles, 1), math.inf)  # inf past the last stop
+        self.edges = np.zeros((n_vehicles, 1), dtype=np.int64)
+        self.offsets = np.zeros((n_vehicles, 1))
+
+    def set(self, v: int, arrays: PlanArrays) -> None:
+        """Vehicle ``v`` follows the plan of ``arrays`` from now on."""
+        width = arrays.f.shape[1]
+        if width > self.arrivals.shape[1]:
+            grow = max(width, 2 * self.arrivals.shape[1]) - self.arrivals.shape[1]
+            self.arrivals = np.pad(self.arrivals, ((0, 0), (0, grow)), constant_values=math.inf)
+            self.edges = np.pad(self.edges, ((0, 0), (0, grow)))
+            self.offsets = np.pad(self.offsets, ((0, 0), (0, grow)))
+        self.arrivals[v, :width] = arrays.f[_ARRIVAL]
+        self.arrivals[v, width:] = math.inf
+        self.edges[v, :width] = arrays.i[_ST_E]
+        self.offsets[v, :width] = arrays.f[_ST_X]
+
+    def times_to(self, trip: TripSpec, legs: NetLegs) -> np.ndarray:
+        """``[travel_time(plan.expected_position(t_e), origin, t_e) for plan in plans]``."""
+        qf, qi = legs.trip(trip)
+        return _fleet_times(
+            self.arrivals, self.edges, self.offsets, qi[0], qf[0], qf[2], legs.t_rows, legs.d_rows,
+            legs.edges, legs.factors, legs.overhead,
+        )  # fmt: skip
+
+
 def compiled_choice(
     plan: VehiclePlan,
     trip: TripSpec,
@@ -217,19 +262,9 @@ def compiled_choice(
     """``min(candidates(plan, trip, trips, oracle, params), default=None)``, compiled."""
     a = PlanArrays.of(plan, trips, oracle, legs)
     qf, qi = legs.trip(trip)
-    par = np.array(
-        [
-            params.boarding_time,
-            params.c_dis_per_m,
-            params.c_vot_per_s,
-            params.penalty,
-            TIME_EPS,
-            legs.overhead,
-        ]
-    )
     cost, i, j = _best(
         a.f, a.i, a.slot_f, a.slot_i, a.end, qf, qi, legs.t_rows, legs.d_rows, legs.edges,
-        legs.factors, par, params.capacity - 1,
+        legs.factors, legs.params(params), params.capacity - 1,
     )  # fmt: skip
     return None if i < 0 else (cost, int(i), int(j))
 
@@ -478,3 +513,36 @@ def _best(
             if cost < best or (cost == best and (i < best_i or (i == best_i and j < best_j))):
                 best, best_i, best_j = cost, i, j
     return best, best_i, best_j
+
+
+@njit(cache=True)
+def _fleet_times(
+    arrivals: np.ndarray,
+    edges: np.ndarray,
+    offsets: np.ndarray,
+    o_e: int,
+    o_x: float,
+    t: float,
+    t_rows: np.ndarray,
+    d_rows: np.ndarray,
+    ed: np.ndarray,
+    fac: np.ndarray,
+    overhead: float,
+) -> np.ndarray:
+    """Per row: the position after the last stop arrived at by ``t`` (``bisect_right`` over
+    the arrivals, as :meth:`VehiclePlan.expected_position`), and the leg time from there to
+    the origin departing at ``t``."""
+    n_rows, width = arrivals.shape
+    out = np.empty(n_rows)
+    for v in range(n_rows):
+        lo, hi = 0, width
+        while lo < hi:
+            mid = (lo + hi) // 2
+            if t < arrivals[v, mid]:
+                hi = mid
+            else:
+                lo = mid + 1
+        e, x = edges[v, lo], offsets[v, lo]
+        free, _ = _leg(t_rows, d_rows, ed, e, x, o_e, o_x)
+        out[v] = _time(free, e == o_e and x == o_x, fac, overhead, t)
+    return out
