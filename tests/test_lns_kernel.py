@@ -7,6 +7,7 @@ from __future__ import annotations
 import random
 from dataclasses import replace
 
+import numpy as np
 import pytest
 
 from prebook_sumo.config import InsertionConfig, LnsConfig
@@ -209,3 +210,25 @@ def test_compiled_nearest_vehicles_follow_changes_and_rollbacks(net, seed):
         if rng.random() < 0.6:
             state.rollback()
         check()
+
+
+def test_plan_arrays_hold_the_plans_sums_and_the_nets_loops(net):
+    """A plan's arrays carry its running sums bit for bit, and the ways around the block
+    the kernel found are the network's."""
+    from prebook_sumo.planning.offline.local_kernel import _LOOP_D, _LOOP_T, _SUM_D, _SUM_L, PlanArrays
+
+    plans, trips, others, memo = _plans(net, 3)
+    legs = NetLegs.of(memo)
+    for plan in plans:
+        arrays = PlanArrays.of(plan, trips, memo, legs)
+        sums = plan.sums(trips, memo)
+        assert arrays.f[_SUM_D].tolist() == list(sums.distance)
+        assert arrays.f[_SUM_L].tolist() == list(sums.lateness)
+        assert arrays.end[3] == sums.end_distance
+        for trip in others:
+            compiled_choice(plan, trip, trips, memo, TIGHT, legs)
+    found = np.flatnonzero(~np.isnan(legs.edges[_LOOP_T]))
+    assert len(found)  # legs to a position behind on the same edge were asked
+    for e in found.tolist():
+        t, d, _ = net._loop_of(e)
+        assert (legs.edges[_LOOP_T, e], legs.edges[_LOOP_D, e]) == (t, d)

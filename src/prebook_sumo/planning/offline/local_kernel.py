@@ -63,7 +63,7 @@ _ST_E, _KIND, _SLOT, _LOAD, _LEG_SAME = range(5)
 class NetLegs:
     """A network's leg arithmetic as arrays: the full matrix of shortest-time rows (time and
     distance to the end of every edge), per edge its length, running speed, wait at its end,
-    time and the way around the block back onto it (filled for the edges asked about), the
+    time and the way around the block back onto it (found by the kernel on first use), the
     hourly factors and the leg overhead. Lives for one planner call, as its memo does."""
 
     def __init__(self, net: SumoNetwork, t_rows: np.ndarray, d_rows: np.ndarray) -> None:
@@ -74,6 +74,20 @@ class NetLegs:
         self.edges[_SPEED] = net._run_speed
         self.edges[_WAIT] = net.edge_wait
         self.edges[_TIME] = net.edge_time
+        # the turns out of each edge in SumoNetwork._loop_of's order, with its time and
+        # distance: the kernel finds the way around the block of an edge when a leg needs it
+        succ = net._successors
+        self.arc_ptr = np.zeros(len(succ) + 1, dtype=np.int64)
+        self.arc_ptr[1:] = np.cumsum([len(s) for s in succ])
+        self.arc_to = np.concatenate(succ).astype(np.int64)
+        src = np.repeat(np.arange(len(succ)), np.diff(self.arc_ptr))
+        self.arc_td = np.array(
+            [
+                np.asarray(net._g_time[src, self.arc_to]).ravel(),
+                np.asarray(net._g_dist[src, self.arc_to]).ravel(),
+            ],
+            dtype=np.float64,
+        )
         self.factors = np.asarray(net.factors.hourly, dtype=np.float64)
         self.overhead = float(net.leg_overhead)
         self._trips: dict[RequestId, tuple[np.ndarray, np.ndarray]] = {}
@@ -98,12 +112,10 @@ class NetLegs:
         rows = [net._row(i) for i in range(n)]
         return cls(net, np.stack([r.time for r in rows]), np.stack([r.dist for r in rows]))
 
-    def loops(self, edges: np.ndarray) -> None:
-        """Fill the way around the block for these edges (a leg to a position behind the
-        start on the same edge takes it), as :meth:`SumoNetwork._loop_of` computes it."""
-        for e in np.unique(edges[np.isnan(self.edges[_LOOP_T, edges])]).tolist():
-            t, d, _ = self.net._loop_of(int(e))
-            self.edges[_LOOP_T, e], self.edges[_LOOP_D, e] = t, d
+    @property
+    def arrays(self) -> tuple[np.ndarray, ...]:
+        """What every leg computation of the kernel reads (see :func:`_leg`)."""
+        return self.t_rows, self.d_rows, self.edges, self.arc_ptr, self.arc_to, self.arc_td
 
     def trip(self, trip: TripSpec) -> tuple[np.ndarray, np.ndarray]:
         """The kernel's view of a request: offsets and limits, and its two edges."""
@@ -121,7 +133,6 @@ class NetLegs:
                 ],
                 dtype=np.float64,
             )
-            self.loops(qi)
             got = self._trips[trip.id] = (qf, qi)
         return got
 
@@ -158,60 +169,58 @@ class PlanArrays:
     def of(
         cls, plan: VehiclePlan, trips: Mapping[RequestId, TripSpec], oracle: NetworkOracle, legs: NetLegs
     ) -> PlanArrays:
-        """The plan's arrays, built on first use and kept on the plan."""
+        """The plan's arrays, built on first use and kept on the plan (the running sums in
+        the compiled pass, with :meth:`VehiclePlan.sums`' additions in its order)."""
         cached = plan.compiled
         if isinstance(cached, PlanArrays):
             return cached
-        stops, n, index = plan.stops, len(plan.stops), legs.net._idx
-        sums = plan.sums(trips, oracle)
+        stops, n, index = plan.stops, len(plan.stops), legs.net.index
         slot: dict[RequestId, int] = {}
-        s_f: list[list[float]] = []
+        s_f: list[tuple[float, float, float, float]] = []
         s_i: list[list[int]] = []
         for ob in plan.vehicle.onboard:
             trip = trips[ob.request_id]
             slot[ob.request_id] = len(s_f)
-            s_f.append([trip.earliest_pickup, trip.latest_pickup, trip.max_ride_time, ob.pickup_time])
+            s_f.append((trip.earliest_pickup, trip.latest_pickup, trip.max_ride_time, ob.pickup_time))
             s_i.append([-1, -1])
-        f = np.full((9, n + 1), np.nan)
-        i = np.zeros((5, n + 1), dtype=np.int64)
-        pos = plan.vehicle.position
-        i[_ST_E, 0], f[_ST_X, 0] = index(pos.edge), pos.offset
-        kind = i[_KIND]
+        starts = plan.starts
+        kinds, slots = [], []
         for k, s in enumerate(stops):
             r = s.request_id
             if s.kind is StopKind.PICKUP:
                 trip = trips[r]
                 slot[r] = len(s_f)
-                s_f.append([trip.earliest_pickup, trip.latest_pickup, trip.max_ride_time, plan.starts[k]])
+                s_f.append((trip.earliest_pickup, trip.latest_pickup, trip.max_ride_time, starts[k]))
                 s_i.append([k, -1])
-                kind[k] = 1
+                kinds.append(1)
             else:
                 s_i[slot[r]][1] = k
-            i[_SLOT, k] = slot[r]
-            i[_ST_E, k + 1], f[_ST_X, k + 1] = index(s.position.edge), s.position.offset
-        kind[n] = -1
+                kinds.append(0)
+            slots.append(slot[r])
+        positions = [plan.vehicle.position, *(s.position for s in stops)]
+        f = np.full((9, n + 1), np.nan)
+        i = np.zeros((5, n + 1), dtype=np.int64)
+        i[_ST_E] = [index[p.edge] for p in positions]
+        f[_ST_X] = [p.offset for p in positions]
+        i[_KIND, :n] = kinds
+        i[_KIND, n] = -1
+        i[_SLOT, :n] = slots
+        i[_LOAD] = plan.loads
         f[_ST_TIME] = [s.time for s in plan.states]
-        f[_SUM_D] = sums.distance
-        f[_SUM_L] = sums.lateness
-        f[_START, :n] = plan.starts
+        f[_START, :n] = starts
         f[_ARRIVAL, :n] = plan.arrivals
         f[_ARRIVAL, n] = math.inf
-        i[_LOAD] = plan.loads
         slot_f = np.array(s_f, dtype=np.float64).reshape(-1, 4).T.copy()
         slot_i = np.array(s_i, dtype=np.int64).reshape(-1, 2).T.copy()
         pick_latest = np.full(n + 1, math.inf)
-        picks = kind[:n] == 1
+        picks = i[_KIND, :n] == 1
         pick_latest[:n][picks] = slot_f[1, i[_SLOT, :n][picks]]
         f[_MIN_LATEST] = np.minimum.accumulate(pick_latest[::-1])[::-1]
         ec = plan.vehicle.end_constraint
-        if ec is None:
-            end = np.array([-1.0, 0.0, 0.0, 0.0])
-        else:
-            end = np.array(
-                [index(ec.position.edge), ec.position.offset, ec.latest_arrival, sums.end_distance]
-            )
-        legs.loops(i[_ST_E] if ec is None else np.append(i[_ST_E], int(end[0])))
-        _plan_legs(f, i, int(end[0]), end[1], legs.t_rows, legs.d_rows, legs.edges)
+        end = np.array([-1.0, 0.0, 0.0, 0.0])
+        if ec is not None:
+            end[:3] = index[ec.position.edge], ec.position.offset, ec.latest_arrival
+        end[3] = _plan_legs(f, i, slot_f, int(end[0]), end[1], *legs.arrays)
         arrays = cls(f, i, slot_f, slot_i, end)
         plan.compiled = arrays
         return arrays
@@ -246,8 +255,8 @@ class FleetPositions:
         """``[travel_time(plan.expected_position(t_e), origin, t_e) for plan in plans]``."""
         qf, qi = legs.trip(trip)
         return _fleet_times(
-            self.arrivals, self.edges, self.offsets, qi[0], qf[0], qf[2], legs.t_rows, legs.d_rows,
-            legs.edges, legs.factors, legs.overhead,
+            self.arrivals, self.edges, self.offsets, qi[0], qf[0], qf[2], *legs.arrays,
+            legs.factors, legs.overhead,
         )  # fmt: skip
 
 
@@ -263,7 +272,7 @@ def compiled_choice(
     a = PlanArrays.of(plan, trips, oracle, legs)
     qf, qi = legs.trip(trip)
     cost, i, j = _best(
-        a.f, a.i, a.slot_f, a.slot_i, a.end, qf, qi, legs.t_rows, legs.d_rows, legs.edges,
+        a.f, a.i, a.slot_f, a.slot_i, a.end, qf, qi, *legs.arrays,
         legs.factors, legs.params(params), params.capacity - 1,
     )  # fmt: skip
     return None if i < 0 else (cost, int(i), int(j))
@@ -288,10 +297,21 @@ def compiled_best_insertion(
 
 @njit(cache=True)
 def _leg(
-    t_rows: np.ndarray, d_rows: np.ndarray, ed: np.ndarray, i: int, xa: float, j: int, xb: float
+    t_rows: np.ndarray,
+    d_rows: np.ndarray,
+    ed: np.ndarray,
+    arc_ptr: np.ndarray,
+    arc_to: np.ndarray,
+    arc_td: np.ndarray,
+    i: int,
+    xa: float,
+    j: int,
+    xb: float,
 ) -> tuple[float, float]:
     """Free-flow time and distance from (edge ``i``, offset ``xa``) to (``j``, ``xb``), the
-    operations of :meth:`SumoNetwork._between_mean` in their order."""
+    operations of :meth:`SumoNetwork._between_mean` in their order; the way around the block
+    of edge ``i`` is found on first use, as :meth:`SumoNetwork._loop_of` finds it (the first
+    fastest turn out of ``i``, then the stored row back to ``i``), and kept in ``ed``."""
     if i == j and xb >= xa:
         d = xb - xa
         return d / ed[_SPEED, i], d
@@ -299,6 +319,14 @@ def _leg(
     rest_d = ed[_LENGTH, i] - xa
     into_t = xb / ed[_SPEED, j]
     if i == j:
+        if np.isnan(ed[_LOOP_T, i]):
+            best_t, best_d = math.inf, math.inf
+            for k in range(arc_ptr[i], arc_ptr[i + 1]):
+                s = arc_to[k]
+                t = arc_td[0, k] + np.float64(t_rows[s, i])
+                if t < best_t:
+                    best_t, best_d = t, arc_td[1, k] + np.float64(d_rows[s, i])
+            ed[_LOOP_T, i], ed[_LOOP_D, i] = best_t, best_d
         return (
             rest_t + ed[_LOOP_T, i] - ed[_TIME, j] + into_t,
             rest_d + ed[_LOOP_D, i] - ed[_LENGTH, j] + xb,
@@ -321,14 +349,23 @@ def _time(free: float, same: bool, fac: np.ndarray, overhead: float, t: float) -
 def _plan_legs(
     f: np.ndarray,
     i: np.ndarray,
+    slot_f: np.ndarray,
     end_e: int,
     end_x: float,
     t_rows: np.ndarray,
     d_rows: np.ndarray,
     ed: np.ndarray,
-) -> None:
-    """Fill each stop's leg from the state before it, and the last stop's leg to the end."""
+    arc_ptr: np.ndarray,
+    arc_to: np.ndarray,
+    arc_td: np.ndarray,
+) -> float:
+    """Fill each stop's leg from the state before it and the running sums after each
+    stop (:meth:`VehiclePlan.sums`: distance, and lateness over the drop-offs, summed in
+    its order); return the last stop's drive to the end constraint (0 without one)."""
     n = f.shape[1] - 1
+    d, lateness = 0.0, 0.0
+    f[_SUM_D, 0], f[_SUM_L, 0] = d, lateness
+    end_distance = 0.0
     for k in range(n + 1):
         ae, ax = i[_ST_E, k], f[_ST_X, k]
         if k < n:
@@ -337,8 +374,16 @@ def _plan_legs(
             be, bx = end_e, end_x
         else:
             break
-        f[_LEG_T, k], f[_LEG_D, k] = _leg(t_rows, d_rows, ed, ae, ax, be, bx)
+        f[_LEG_T, k], f[_LEG_D, k] = _leg(t_rows, d_rows, ed, arc_ptr, arc_to, arc_td, ae, ax, be, bx)
         i[_LEG_SAME, k] = 1 if (ae == be and ax == bx) else 0
+        if k == n:
+            end_distance = f[_LEG_D, k]
+            break
+        d += f[_LEG_D, k]
+        if i[_KIND, k] == 0:
+            lateness += f[_START, k] - slot_f[0, i[_SLOT, k]]
+        f[_SUM_D, k + 1], f[_SUM_L, k + 1] = d, lateness
+    return end_distance
 
 
 @njit(cache=True)
@@ -353,6 +398,9 @@ def _best(
     t_rows: np.ndarray,
     d_rows: np.ndarray,
     ed: np.ndarray,
+    arc_ptr: np.ndarray,
+    arc_to: np.ndarray,
+    arc_td: np.ndarray,
     fac: np.ndarray,
     par: np.ndarray,
     cap_between: int,
@@ -395,7 +443,7 @@ def _best(
         if late_rider:
             continue
         se, sx = pi[_ST_E, i], f[_ST_X, i]
-        free, d = _leg(t_rows, d_rows, ed, se, sx, o_e, o_x)
+        free, d = _leg(t_rows, d_rows, ed, arc_ptr, arc_to, arc_td, se, sx, o_e, o_x)
         arrival = st + _time(free, se == o_e and sx == o_x, fac, overhead, st)
         p_start = t_e if t_e > arrival else arrival
         if p_start > latest + eps:
@@ -414,7 +462,7 @@ def _best(
                 k = j - 1  # extend the shared prefix by stop k
                 ke, kx = pi[_ST_E, j], f[_ST_X, j]
                 if k == i:  # from the new pick-up
-                    free, dk = _leg(t_rows, d_rows, ed, pe, px, ke, kx)
+                    free, dk = _leg(t_rows, d_rows, ed, arc_ptr, arc_to, arc_td, pe, px, ke, kx)
                     same = pe == ke and px == kx
                 else:
                     free, dk, same = f[_LEG_T, k], f[_LEG_D, k], pi[_LEG_SAME, k] == 1
@@ -445,7 +493,7 @@ def _best(
                 break
             # the new drop-off before stop j, then the old stops until the times agree
             stamp += 1
-            free, dd = _leg(t_rows, d_rows, ed, pe, px, d_e, d_x)
+            free, dd = _leg(t_rows, d_rows, ed, arc_ptr, arc_to, arc_td, pe, px, d_e, d_x)
             arrival = t + _time(free, pe == d_e and px == d_x, fac, overhead, t)
             if arrival - ptime[me] > max_ride + eps:
                 continue
@@ -462,7 +510,7 @@ def _best(
                     break
                 me_, mx = pi[_ST_E, m + 1], f[_ST_X, m + 1]
                 if m == j:  # from the new drop-off
-                    free, dm = _leg(t_rows, d_rows, ed, qe, qx, me_, mx)
+                    free, dm = _leg(t_rows, d_rows, ed, arc_ptr, arc_to, arc_td, qe, qx, me_, mx)
                     same = qe == me_ and qx == mx
                 else:
                     free, dm, same = f[_LEG_T, m], f[_LEG_D, m], pi[_LEG_SAME, m] == 1
@@ -501,7 +549,7 @@ def _best(
                     change_d, change_l = d2 - f[_SUM_D, n], lat2 - f[_SUM_L, n]
                 else:
                     if j == n:  # from the new drop-off
-                        free, de = _leg(t_rows, d_rows, ed, qe, qx, end_e, end_x)
+                        free, de = _leg(t_rows, d_rows, ed, arc_ptr, arc_to, arc_td, qe, qx, end_e, end_x)
                         same = qe == end_e and qx == end_x
                     else:
                         free, de, same = f[_LEG_T, n], f[_LEG_D, n], pi[_LEG_SAME, n] == 1
@@ -526,6 +574,9 @@ def _fleet_times(
     t_rows: np.ndarray,
     d_rows: np.ndarray,
     ed: np.ndarray,
+    arc_ptr: np.ndarray,
+    arc_to: np.ndarray,
+    arc_td: np.ndarray,
     fac: np.ndarray,
     overhead: float,
 ) -> np.ndarray:
@@ -543,6 +594,6 @@ def _fleet_times(
             else:
                 lo = mid + 1
         e, x = edges[v, lo], offsets[v, lo]
-        free, _ = _leg(t_rows, d_rows, ed, e, x, o_e, o_x)
+        free, _ = _leg(t_rows, d_rows, ed, arc_ptr, arc_to, arc_td, e, x, o_e, o_x)
         out[v] = _time(free, e == o_e and x == o_x, fac, overhead, t)
     return out
