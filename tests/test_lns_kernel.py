@@ -31,14 +31,21 @@ FACTORS = TravelTimeFactors(tuple((1.0, 1.9, 0.6, 1.4, 0.8, 2.2)[h % 6] for h in
 TIGHT = replace(PARAMS, max_wait=420.0, boarding_time=30.0)
 
 
-@pytest.fixture(scope="module", params=["memory", "store"])
+@pytest.fixture(scope="module", params=["memory", "store", "learned"])
 def net(request, tmp_path_factory):
     """The demo net with hourly factors and a leg overhead; its rows all in memory (a small
-    net) or read from a row store (the production case)."""
+    net), read from a row store (the production case), or of learned mean times with waits
+    at the edges' ends and extra turn times (no spread)."""
     net = SumoNetwork(DEMO_NET, FACTORS, leg_overhead=2.5)
     if request.param == "store":
         net.use_row_cache(tmp_path_factory.mktemp("rows"))
         assert net._store is not None
+    if request.param == "learned":
+        rng = np.random.default_rng(4)
+        mean = net.free_time * (1 + rng.random(len(net.edge_ids)))
+        turns = rng.uniform(0, 4, len(net.arc_src))
+        net.set_learned_edge_times(mean, np.zeros(len(mean)), turns, wait=0.3 * mean)
+        net.factors = FACTORS  # learned times set a constant factor; keep the hourly one
     return net
 
 
@@ -97,6 +104,20 @@ def test_the_compiled_check_applies_to_a_sumo_net_only(net):
     assert NetLegs.of(MemoOracle(net)) is not None
     assert NetLegs.of(net) is None
     assert NetLegs.of(MemoOracle(PlaneOracle())) is None
+
+
+def test_a_quantile_of_learned_times_or_a_big_net_without_store_keep_python(monkeypatch):
+    """Times on a quantile (a square root per leg) and rows computed on demand: no kernel."""
+    from prebook_sumo.planning.offline.lns_ops import Context
+
+    net = SumoNetwork(DEMO_NET, FACTORS)
+    mean = net.free_time * 1.5
+    net.set_learned_edge_times(mean, (0.3 * mean) ** 2, None, 1.2816)
+    assert net.plans_on_quantile
+    assert NetLegs.of(MemoOracle(net)) is None
+    assert Context.build({}, MemoOracle(net), PARAMS, kernel="compiled").legs is None
+    monkeypatch.setattr(local_kernel, "FULL_MATRIX_MAX_EDGES", 10)
+    assert NetLegs.of(MemoOracle(SumoNetwork(DEMO_NET, FACTORS))) is None
 
 
 @pytest.mark.parametrize("seed", range(12))

@@ -22,6 +22,10 @@ one that ``evaluate`` found feasible, so no round can make the plan infeasible. 
 cost depends on the part of the schedules it changes: the local check stops where the
 times agree with the plan again, and a request's nearest vehicles are re-timed only for the
 vehicles changed since it was last asked (:meth:`PlanState.nearest`).
+
+On a SUMO net (``operator.lns.kernel: compiled``) both run compiled
+(:mod:`~prebook_sumo.planning.offline.local_kernel`): the same insertions and the same
+nearest vehicles, bit for bit, at a fraction of the cost.
 """
 
 from __future__ import annotations

@@ -28,6 +28,10 @@ over the changed part. The chosen insertion is re-checked by
 returned :class:`~prebook_sumo.planning.schedule.Insertion` (so its ``delta`` is the
 reference's); the candidate deltas differ from the reference's suffix evaluations only by
 floating-point summation order (tests compare the two on random instances).
+
+The large-neighbourhood search on a SUMO net runs the same walk compiled
+(:mod:`~prebook_sumo.planning.offline.local_kernel`, ``operator.lns.kernel``), which
+chooses the same ``(i, j)`` with the same bits of the objective change.
 """
 
 from __future__ import annotations
