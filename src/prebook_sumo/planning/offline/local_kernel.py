@@ -231,12 +231,16 @@ class FleetPositions:
     the nearest vehicles of a request: the travel time from each vehicle's expected position
     at the request's earliest pick-up (:meth:`VehiclePlan.expected_position`) to its origin,
     as the memo gives it, for the whole fleet in one compiled call. A row is rewritten when
-    its vehicle's plan is replaced (:meth:`set`)."""
+    its vehicle's plan is replaced (:meth:`set`, which counts the row's version); each
+    request keeps its times with the versions they are of, and a later call re-times only
+    the vehicles whose plan changed since (a time is a random read of the row store)."""
 
     def __init__(self, n_vehicles: int) -> None:
         self.arrivals = np.full((n_vehicles, 1), math.inf)  # inf past the last stop
         self.edges = np.zeros((n_vehicles, 1), dtype=np.int64)
         self.offsets = np.zeros((n_vehicles, 1))
+        self.version = np.zeros(n_vehicles, dtype=np.int64)
+        self._times: dict[RequestId, tuple[np.ndarray, np.ndarray]] = {}  # (versions, times)
 
     def set(self, v: int, arrays: PlanArrays) -> None:
         """Vehicle ``v`` follows the plan of ``arrays`` from now on."""
@@ -250,14 +254,22 @@ class FleetPositions:
         self.arrivals[v, width:] = math.inf
         self.edges[v, :width] = arrays.i[_ST_E]
         self.offsets[v, :width] = arrays.f[_ST_X]
+        self.version[v] += 1
 
     def times_to(self, trip: TripSpec, legs: NetLegs) -> np.ndarray:
-        """``[travel_time(plan.expected_position(t_e), origin, t_e) for plan in plans]``."""
+        """``[travel_time(plan.expected_position(t_e), origin, t_e) for plan in plans]``
+        (the request's own array, updated in place by its next call)."""
         qf, qi = legs.trip(trip)
-        return _fleet_times(
-            self.arrivals, self.edges, self.offsets, qi[0], qf[0], qf[2], *legs.arrays,
-            legs.factors, legs.overhead,
+        got = self._times.get(trip.id)
+        if got is None:
+            n = len(self.version)
+            got = self._times[trip.id] = (np.full(n, -1, dtype=np.int64), np.empty(n))
+        seen, times = got
+        _fleet_times(
+            self.arrivals, self.edges, self.offsets, self.version, seen, times, qi[0], qf[0],
+            qf[2], *legs.arrays, legs.factors, legs.overhead,
         )  # fmt: skip
+        return times
 
 
 def compiled_choice(
@@ -568,6 +580,9 @@ def _fleet_times(
     arrivals: np.ndarray,
     edges: np.ndarray,
     offsets: np.ndarray,
+    version: np.ndarray,
+    seen: np.ndarray,
+    out: np.ndarray,
     o_e: int,
     o_x: float,
     t: float,
@@ -579,13 +594,16 @@ def _fleet_times(
     arc_td: np.ndarray,
     fac: np.ndarray,
     overhead: float,
-) -> np.ndarray:
-    """Per row: the position after the last stop arrived at by ``t`` (``bisect_right`` over
-    the arrivals, as :meth:`VehiclePlan.expected_position`), and the leg time from there to
-    the origin departing at ``t``."""
+) -> None:
+    """Per row whose ``version`` is not the one ``seen`` (then updated): the position after
+    the last stop arrived at by ``t`` (``bisect_right`` over the arrivals, as
+    :meth:`VehiclePlan.expected_position`), and the leg time from there to the origin
+    departing at ``t``, into ``out``."""
     n_rows, width = arrivals.shape
-    out = np.empty(n_rows)
     for v in range(n_rows):
+        if seen[v] == version[v]:
+            continue
+        seen[v] = version[v]
         lo, hi = 0, width
         while lo < hi:
             mid = (lo + hi) // 2
@@ -596,4 +614,3 @@ def _fleet_times(
         e, x = edges[v, lo], offsets[v, lo]
         free, _ = _leg(t_rows, d_rows, ed, arc_ptr, arc_to, arc_td, e, x, o_e, o_x)
         out[v] = _time(free, e == o_e and x == o_x, fac, overhead, t)
-    return out
