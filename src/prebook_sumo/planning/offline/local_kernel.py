@@ -90,6 +90,8 @@ class NetLegs:
         )
         self.factors = np.asarray(net.factors.hourly, dtype=np.float64)
         self.overhead = float(net.leg_overhead)
+        # what every leg computation of the kernel reads (see _leg)
+        self.arrays = (self.t_rows, self.d_rows, self.edges, self.arc_ptr, self.arc_to, self.arc_td)
         self._trips: dict[RequestId, tuple[np.ndarray, np.ndarray]] = {}
         self._params: tuple[ServiceParams, np.ndarray] | None = None
 
@@ -111,11 +113,6 @@ class NetLegs:
         net.warm(range(n))
         rows = [net._row(i) for i in range(n)]
         return cls(net, np.stack([r.time for r in rows]), np.stack([r.dist for r in rows]))
-
-    @property
-    def arrays(self) -> tuple[np.ndarray, ...]:
-        """What every leg computation of the kernel reads (see :func:`_leg`)."""
-        return self.t_rows, self.d_rows, self.edges, self.arc_ptr, self.arc_to, self.arc_td
 
     def trip(self, trip: TripSpec) -> tuple[np.ndarray, np.ndarray]:
         """The kernel's view of a request: offsets and limits, and its two edges."""
@@ -281,7 +278,9 @@ def compiled_choice(
     legs: NetLegs,
 ) -> tuple[float, int, int] | None:
     """``min(candidates(plan, trip, trips, oracle, params), default=None)``, compiled."""
-    a = PlanArrays.of(plan, trips, oracle, legs)
+    a = plan.compiled
+    if not isinstance(a, PlanArrays):
+        a = PlanArrays.of(plan, trips, oracle, legs)
     qf, qi = legs.trip(trip)
     cost, i, j = _best(
         a.f, a.i, a.slot_f, a.slot_i, a.end, qf, qi, *legs.arrays,
