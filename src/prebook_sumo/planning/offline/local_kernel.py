@@ -8,7 +8,7 @@ change, i, j)``, so it picks the insertion
 returned :class:`~prebook_sumo.planning.schedule.Insertion` is still built by
 :func:`~prebook_sumo.planning.schedule.evaluate` on the whole schedule.
 
-Why: on a whole Manhattan day (200 vehicles, ~70 stops each) half of a search round was
+Why: on a whole Manhattan day (200 vehicles, ~140 stops each) half of a search round was
 that double loop in Python. What changes is only the representation:
 
 * a plan is a few arrays (:class:`PlanArrays`), built once per
@@ -21,12 +21,18 @@ that double loop in Python. What changes is only the representation:
   rows (:class:`NetLegs`: the row store of a big net, or all rows of a small one), with the
   operations of :meth:`~prebook_sumo.network.oracle.SumoNetwork.free_flow_time` /
   ``distance`` (as :mod:`prebook_sumo.network.leg_matrices` does). Asking the memo for them
-  in Python would cost as much as the walk: a request is checked against its 50 nearest
-  vehicles, each with its own stops;
+  in Python would cost as much as the walk: on that day a check reads ~6 leg times and ~5
+  distances of the new request (early exits keep the walk short), ~1.5 µs each from the
+  memo, and the whole compiled check costs ~7 µs; prefilled arrays would need more, as the
+  walk's reach is only known while walking;
 * a leg's time is ``0`` between equal positions, else ``free * factor(hour of the
   departure) + leg_overhead``, as :class:`~prebook_sumo.planning.offline.memo.MemoOracle`
   computes it (the factor table is the network's hourly table, indexed as
   :meth:`~prebook_sumo.network.oracle.TravelTimeFactors.at` does).
+
+:class:`FleetPositions` does the same for the other per-request cost of a round, the
+travel time from every vehicle's expected position to the request's origin
+(:meth:`~prebook_sumo.planning.offline.lns_ops.PlanState.nearest`).
 
 Only a :class:`~prebook_sumo.planning.offline.memo.MemoOracle` over a
 :class:`~prebook_sumo.network.oracle.SumoNetwork` without a learned spread qualifies
