@@ -22,6 +22,10 @@ one that ``evaluate`` found feasible, so no round can make the plan infeasible. 
 cost depends on the part of the schedules it changes: the local check stops where the
 times agree with the plan again, and a request's nearest vehicles are re-timed only for the
 vehicles changed since it was last asked (:meth:`PlanState.nearest`).
+
+On a SUMO net (``operator.lns.kernel: compiled``) both run compiled
+(:mod:`~prebook_sumo.planning.offline.local_kernel`): the same insertions and the same
+nearest vehicles, bit for bit, at a fraction of the cost.
 """
 
 from __future__ import annotations
@@ -30,13 +34,21 @@ import bisect
 import heapq
 import random
 from array import array
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
+
+import numpy as np
 
 from prebook_sumo.model import RequestId, ServiceParams, StopKind, TripSpec
 from prebook_sumo.network.oracle import NetworkOracle
 from prebook_sumo.planning.offline.insertion import VehiclePlan
 from prebook_sumo.planning.offline.local_insert import local_best_insertion
+from prebook_sumo.planning.offline.local_kernel import (
+    FleetPositions,
+    NetLegs,
+    PlanArrays,
+    compiled_best_insertion,
+)
 from prebook_sumo.planning.schedule import Insertion
 
 SPACE_WINDOW = 1800.0
@@ -55,6 +67,7 @@ class Context:
     oracle: NetworkOracle
     params: ServiceParams
     focus_rejected: bool = False  # seeds of time/space/vehicle removal near a rejected request
+    legs: NetLegs | None = None  # the compiled local check's network, None: the Python check
 
     @classmethod
     def build(
@@ -63,7 +76,10 @@ class Context:
         oracle: NetworkOracle,
         params: ServiceParams,
         focus_rejected: bool = False,
+        kernel: str = "python",
     ) -> Context:
+        """The context of one search; ``kernel="compiled"`` checks insertions with the
+        compiled walk where ``oracle`` allows (:meth:`NetLegs.of`)."""
         order = tuple(sorted(trips, key=lambda r: (trips[r].earliest_pickup, r)))
         return cls(
             trips,
@@ -73,6 +89,7 @@ class Context:
             oracle,
             params,
             focus_rejected,
+            NetLegs.of(oracle) if kernel == "compiled" else None,
         )
 
 
@@ -99,6 +116,9 @@ class PlanState:
     # only for the vehicles changed since (each round changes a few of hundreds)
     _changed: list[int] = field(default_factory=list)
     _near: dict[RequestId, tuple[int, array[float]]] = field(default_factory=dict)
+    # with the compiled check: every vehicle's states, synchronised up to _changed[:_fleet_seen]
+    _fleet: FleetPositions | None = None
+    _fleet_seen: int = 0
 
     @classmethod
     def build(cls, plans: list[VehiclePlan]) -> PlanState:
@@ -124,8 +144,9 @@ class PlanState:
         self._changed.append(i)
 
     def best_insertion(self, i: int, trip: TripSpec, ctx: Context) -> Insertion | None:
-        """:func:`local_best_insertion` of ``trip`` into vehicle ``i``'s current plan, memoised
-        per plan object (plans are never changed in place, only replaced)."""
+        """:func:`local_best_insertion` of ``trip`` into vehicle ``i``'s current plan (or its
+        compiled twin, the same insertion), memoised per plan object (plans are never
+        changed in place, only replaced)."""
         plan = self.plans[i]
         recent = self._insertions.setdefault(i, [])
         memo = next((m for p, m in recent if p is plan), None)
@@ -133,12 +154,19 @@ class PlanState:
             memo = {}
             recent[:] = [(plan, memo), *recent[:1]]
         if trip.id not in memo:
-            memo[trip.id] = local_best_insertion(plan, trip, ctx.trips, ctx.oracle, ctx.params)
+            if ctx.legs is None:
+                memo[trip.id] = local_best_insertion(plan, trip, ctx.trips, ctx.oracle, ctx.params)
+            else:
+                memo[trip.id] = compiled_best_insertion(
+                    plan, trip, ctx.trips, ctx.oracle, ctx.params, ctx.legs
+                )
         return memo[trip.id]
 
     def nearest(self, trip: TripSpec, ctx: Context, n: int) -> list[int]:
         """The ``n`` vehicles closest to ``trip``'s origin by expected position at its
         earliest pick-up, ties by index (see :func:`nearest_vehicles`)."""
+        if ctx.legs is not None:
+            return self._nearest_compiled(trip, ctx, n, ctx.legs)
         origin, t_e = trip.request.origin, trip.earliest_pickup
         tt, plans = ctx.oracle.travel_time, self.plans
         cached = self._near.get(trip.id)
@@ -150,6 +178,20 @@ class PlanState:
                 times[i] = tt(plans[i].expected_position(t_e), origin, t_e)
         self._near[trip.id] = (len(self._changed), times)
         return heapq.nsmallest(n, range(len(plans)), key=times.__getitem__)  # stable: ties by index
+
+    def _nearest_compiled(self, trip: TripSpec, ctx: Context, n: int, legs: NetLegs) -> list[int]:
+        """:meth:`nearest` with the times of the whole fleet from one compiled call (the same
+        times: see :class:`FleetPositions`); a stable sort keeps the ties by index."""
+        if self._fleet is None:
+            self._fleet = FleetPositions(len(self.plans))
+            todo: Iterable[int] = range(len(self.plans))
+        else:
+            todo = set(self._changed[self._fleet_seen :])
+        for i in todo:
+            self._fleet.set(i, PlanArrays.of(self.plans[i], ctx.trips, ctx.oracle, legs))
+        self._fleet_seen = len(self._changed)
+        times = self._fleet.times_to(trip, legs)
+        return [int(i) for i in np.argsort(times, kind="stable")[:n]]
 
     def rollback(self) -> None:
         for i, plan in self._undo.items():

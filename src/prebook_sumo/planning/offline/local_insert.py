@@ -28,6 +28,10 @@ over the changed part. The chosen insertion is re-checked by
 returned :class:`~prebook_sumo.planning.schedule.Insertion` (so its ``delta`` is the
 reference's); the candidate deltas differ from the reference's suffix evaluations only by
 floating-point summation order (tests compare the two on random instances).
+
+The large-neighbourhood search on a SUMO net runs the same walk compiled
+(:mod:`~prebook_sumo.planning.offline.local_kernel`, ``operator.lns.kernel``), which
+chooses the same ``(i, j)`` with the same bits of the objective change.
 """
 
 from __future__ import annotations
@@ -77,6 +81,21 @@ def local_best_insertion(
     if best is None:
         return None
     _, i, j = best
+    return insertion_at(plan, trip, i, j, trips, oracle, params)
+
+
+def insertion_at(
+    plan: VehiclePlan,
+    trip: TripSpec,
+    i: int,
+    j: int,
+    trips: Mapping[RequestId, TripSpec],
+    oracle: NetworkOracle,
+    params: ServiceParams,
+) -> Insertion:
+    """The insertion of ``trip`` with its pick-up before stop ``i`` and its drop-off before
+    stop ``j`` of ``plan``, evaluated on the whole schedule (the candidate the local check
+    chose: its refusal there is a bug)."""
     pickup, dropoff = stops_for(trip)
     stops = plan.stops
     schedule: Schedule = (*stops[:i], pickup, *stops[i:j], dropoff, *stops[j:])
