@@ -11,13 +11,12 @@ from dataclasses import replace
 import pytest
 
 from prebook_sumo.config import InsertionConfig
-from prebook_sumo.model import EndConstraint, RequestKind
+from prebook_sumo.model import EndConstraint, RequestKind, StopKind
 from prebook_sumo.planning.offline import local_insert
 from prebook_sumo.planning.offline.insertion import InsertionPlanner, VehiclePlan, fast_best_insertion
 from prebook_sumo.planning.offline.local_insert import (
     exact_best_insertion,
     local_best_insertion,
-    resumed_evaluation,
 )
 from prebook_sumo.planning.schedule import evaluate, make_trip, stops_for
 from test_lns_local import ORACLES, _plans
@@ -181,10 +180,49 @@ def test_resumed_evaluation_is_evaluate(oracle, seed):
                 for j in range(i, n + 1):
                     cand = (pickup, *plan.stops[i:j], dropoff, *plan.stops[j:])
                     ref = evaluate(plan.vehicle, plan.stops[:i] + cand, trips, net, PARAMS)
-                    got = resumed_evaluation(plan, i, cand, trips, net, PARAMS)
+                    got = plan.evaluate_from(i, cand, trips, net, PARAMS)
                     assert (got.feasible, got.reason) == (ref.feasible, ref.reason)
                     if ref.feasible:
                         assert got == ref
                         assert got.objective == ref.objective
                         feasible += 1
     assert feasible
+
+
+@pytest.mark.parametrize("oracle", ORACLES, ids=ORACLES.keys())
+@pytest.mark.parametrize("seed", range(3))
+def test_replaced_plan_is_the_built_plan(oracle, seed):
+    """A plan rebuilt from its first changed stop (an insertion or a removal) equals the
+    plan built from scratch, field by field and bit for bit; an infeasible change gives
+    None both ways."""
+    net = ORACLES[oracle]
+    plans, trips, others = _plans(700 + seed, net, n_requests=60, n_vehicles=3)
+    rng = random.Random(seed)
+    built = 0
+    for plan in plans:
+        changes = []
+        for trip in others[:10]:
+            pickup, dropoff = stops_for(trip)
+            n = len(plan.stops)
+            i = rng.randint(0, n)
+            j = rng.randint(i, n)
+            changes.append(((*plan.stops[:i], pickup, *plan.stops[i:j], dropoff, *plan.stops[j:]), i))
+        picks = [s.request_id for s in plan.stops if s.kind is StopKind.PICKUP]
+        for gone in rng.sample(picks, min(4, len(picks))):
+            k = next(n for n, s in enumerate(plan.stops) if s.request_id == gone)
+            changes.append((tuple(s for s in plan.stops if s.request_id != gone), k))
+        for stops, keep in changes:
+            ref = VehiclePlan.build_if_feasible(plan.vehicle, stops, trips, net, PARAMS)
+            got = plan.replaced(stops, keep, trips, net, PARAMS)
+            assert (got is None) == (ref is None)
+            if ref is not None:
+                assert (got.stops, got.objective, got.arrivals, got.starts) == (
+                    ref.stops,
+                    ref.objective,
+                    ref.arrivals,
+                    ref.starts,
+                )
+                assert (got.states, got.loads) == (ref.states, ref.loads)
+                assert got.sums(trips, net) == ref.sums(trips, net)
+                built += 1
+    assert built

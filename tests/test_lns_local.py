@@ -258,3 +258,67 @@ def test_cached_nearest_vehicles_follow_changes_and_rollbacks(seed):
             state.rollback()
         for trip in rng.sample(asked, 5):
             assert state.nearest(trip, ctx, 3) == _slow_nearest(state, trip, ctx, 3)
+
+
+def _slow_rejected_to_retry(state, ctx, removed, n):
+    """The scan of every request of the day (the rule before the rejected index)."""
+    import bisect
+    import heapq
+
+    if n == 0 or not removed:
+        return []
+    times = sorted(ctx.trips[r].earliest_pickup for r in removed)
+    gone = set(removed)
+    rejected = (r for r in ctx.order if r not in state.where and r not in gone)
+
+    def gap(r):
+        t = ctx.trips[r].earliest_pickup
+        j = bisect.bisect_left(times, t)
+        return min(abs(times[m] - t) for m in (j - 1, j) if 0 <= m < len(times)), ctx.rank[r]
+
+    return heapq.nsmallest(n, rejected, key=gap)
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_rejected_index_follows_changes_and_rollbacks(seed):
+    """After any sequence of removals, insertions and rollbacks the kept list of rejected
+    requests is the scan's, and the rejected requests retried are the scan's choice, with
+    many requests sharing an earliest pick-up (times on a 5-minute grid: ties on both
+    sides of a removed request)."""
+    from prebook_sumo.planning.offline.lns_ops import (
+        Context,
+        PlanState,
+        regret_insert,
+        rejected_to_retry,
+        remove,
+    )
+
+    net = ORACLES["hourly"]
+    rng = random.Random(seed)
+    reqs = [
+        random_request(rng, f"r{k:03d}", 300 * rng.randrange(0, 24), kind=RequestKind.PREBOOKED)
+        for k in range(70)
+    ]
+    trips = {r.id: make_trip(r, net, PARAMS) for r in reqs}
+    vehicles = [random_vehicle(rng, f"v{k}", 0.0) for k in range(4)]
+    first = InsertionPlanner(InsertionConfig(n_insert_max_v=2))(list(trips.values()), vehicles, net, PARAMS)
+    plans = [VehiclePlan.build(v, first.schedules[v.id], trips, net, PARAMS) for v in vehicles]
+    ctx = Context.build(trips, net, PARAMS)
+    state = PlanState.build(plans)
+    checked = 0
+    for _ in range(80):
+        state.begin()
+        served = sorted(state.where)
+        gone = remove(state, ctx, rng.sample(served, min(len(served), rng.randint(1, 4))))
+        want = [k for k, r in enumerate(ctx.order) if r not in state.where]
+        assert state.rejected(ctx) == want
+        for n in (0, 1, 3, 10, 100):
+            assert rejected_to_retry(state, ctx, gone, n) == _slow_rejected_to_retry(state, ctx, gone, n)
+            checked += 1
+        pool = gone + rejected_to_retry(state, ctx, gone, 5)
+        regret_insert(state, ctx, pool, 2, 2)
+        assert state.rejected(ctx) == [k for k, r in enumerate(ctx.order) if r not in state.where]
+        if rng.random() < 0.5:
+            state.rollback()
+        assert state.rejected(ctx) == [k for k, r in enumerate(ctx.order) if r not in state.where]
+    assert checked and len(state.rejected(ctx)) > 5

@@ -226,9 +226,15 @@ def insertions(stops: Schedule, pickup: Stop, dropoff: Stop, first: int = 0) -> 
 
 @dataclass(frozen=True, slots=True)
 class Insertion:
+    """A schedule with one request inserted, its evaluation and its objective change.
+    ``unchanged``: how many of its first stops are the schedule it was inserted into (its
+    pick-up's position; 0 if unknown), so that the plan of it can be rebuilt from there
+    (:meth:`~prebook_sumo.planning.offline.insertion.VehiclePlan.replaced`)."""
+
     schedule: Schedule
     evaluation: Evaluation
     delta: float
+    unchanged: int = 0
 
 
 def best_insertion(

@@ -219,7 +219,7 @@ class ForecastPlanner:
         if best is None:
             return False
         _, i, ins = best
-        plans[i] = VehiclePlan.build(plans[i].vehicle, ins.schedule, trips, oracle, params)
+        plans[i] = plans[i].inserted(ins, trips, oracle, params)
         return True
 
 
@@ -253,7 +253,7 @@ def _strip(
             if ins is None:
                 left_out.add(trip.id)
             else:
-                plan = VehiclePlan.build(v, ins.schedule, trips, oracle, params)
+                plan = plan.inserted(ins, trips, oracle, params)
         plans.append(plan)
     return plans, rebuilt, left_out
 

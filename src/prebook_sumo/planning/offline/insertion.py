@@ -53,7 +53,15 @@ from prebook_sumo.model import (
 from prebook_sumo.network.oracle import NetworkOracle
 from prebook_sumo.planning.interfaces import OfflineResult
 from prebook_sumo.planning.offline.common import PlanningBug, audit, check_inputs, sort_key
-from prebook_sumo.planning.schedule import TIME_EPS, Insertion, Schedule, evaluate, stops_for
+from prebook_sumo.planning.schedule import (
+    TIME_EPS,
+    Evaluation,
+    Insertion,
+    Prefix,
+    Schedule,
+    evaluate,
+    stops_for,
+)
 
 
 @dataclass(frozen=True, slots=True)
@@ -124,8 +132,19 @@ class VehiclePlan:
         ev = evaluate(vehicle, stops, trips, oracle, params, with_timings=True)
         if not ev.feasible:
             return None
-        onboard = {ob.request_id: ob.pickup_time for ob in vehicle.onboard}
-        states = [vehicle]
+        states, loads = cls._walk(vehicle, vehicle, stops, ev)
+        arrivals = [t.arrival for t in ev.timings]
+        starts = [t.service_start for t in ev.timings]
+        return cls(vehicle, stops, ev.objective, arrivals, states, loads, starts=starts)
+
+    @staticmethod
+    def _walk(
+        vehicle: VehicleState, start: VehicleState, stops: Schedule, ev: Evaluation
+    ) -> tuple[list[VehicleState], list[int]]:
+        """The states and loads from ``start`` on, after each of ``stops`` (``ev``: their
+        evaluation from ``start``, with timings)."""
+        onboard = {ob.request_id: ob.pickup_time for ob in start.onboard}
+        states = [start]
         loads = [len(onboard)]
         for stop, timing in zip(stops, ev.timings, strict=True):
             if stop.kind is StopKind.PICKUP:
@@ -142,9 +161,75 @@ class VehiclePlan:
                 )
             )
             loads.append(len(onboard))
-        arrivals = [t.arrival for t in ev.timings]
-        starts = [t.service_start for t in ev.timings]
-        return cls(vehicle, stops, ev.objective, arrivals, states, loads, starts=starts)
+        return states, loads
+
+    def evaluate_from(
+        self,
+        keep: int,
+        rest: Schedule,
+        trips: Mapping[RequestId, TripSpec],
+        oracle: NetworkOracle,
+        params: ServiceParams,
+        *,
+        with_timings: bool = False,
+    ) -> Evaluation:
+        """``evaluate(self.vehicle, self.stops[:keep] + rest, ...)``, bit for bit, walking
+        ``rest`` only: it resumes from the state after the first ``keep`` stops and from
+        :meth:`sums` (the same additions in the same order as ``evaluate``'s; timings, if
+        asked, of ``rest`` only). Why: the searches change a day schedule of ~70 stops
+        somewhere in its middle, and re-walking its unchanged start was a third of the
+        LNS's time. The one check it cannot repeat, a request picked up again after a
+        drop-off among the first ``keep`` stops, cannot arise from inserting a request no
+        vehicle serves or from removing stops; the final audit walks every schedule whole."""
+        if keep == 0:
+            return evaluate(self.vehicle, rest, trips, oracle, params, with_timings=with_timings)
+        sums = self.sums(trips, oracle)
+        prefix = Prefix(sums.distance[keep], sums.lateness[keep], sums.served[: sums.served_before[keep]])
+        return evaluate(
+            self.states[keep], rest, trips, oracle, params, with_timings=with_timings, prefix=prefix
+        )
+
+    def replaced(
+        self,
+        stops: Schedule,
+        keep: int,
+        trips: Mapping[RequestId, TripSpec],
+        oracle: NetworkOracle,
+        params: ServiceParams,
+    ) -> VehiclePlan | None:
+        """:meth:`build_if_feasible` of ``stops``, whose first ``keep`` stops are this
+        plan's: the same plan, bit for bit, rebuilt from stop ``keep`` on (see
+        :meth:`evaluate_from`)."""
+        if keep == 0:
+            return VehiclePlan.build_if_feasible(self.vehicle, stops, trips, oracle, params)
+        ev = self.evaluate_from(keep, stops[keep:], trips, oracle, params, with_timings=True)
+        if not ev.feasible:
+            return None
+        states, loads = self._walk(self.vehicle, self.states[keep], stops[keep:], ev)
+        return VehiclePlan(
+            self.vehicle,
+            stops,
+            ev.objective,
+            self.arrivals[:keep] + [t.arrival for t in ev.timings],
+            self.states[:keep] + states,
+            self.loads[:keep] + loads,
+            starts=self.starts[:keep] + [t.service_start for t in ev.timings],
+        )
+
+    def inserted(
+        self,
+        ins: Insertion,
+        trips: Mapping[RequestId, TripSpec],
+        oracle: NetworkOracle,
+        params: ServiceParams,
+    ) -> VehiclePlan:
+        """The plan of ``ins``, an insertion into this plan, rebuilt from its pick-up on
+        (:meth:`replaced`); an infeasible one is a bug of whoever found it."""
+        plan = self.replaced(ins.schedule, ins.unchanged, trips, oracle, params)
+        if plan is None:
+            ev = evaluate(self.vehicle, ins.schedule, trips, oracle, params)
+            raise PlanningBug(f"vehicle {self.vehicle.id}: schedule became infeasible ({ev.reason})")
+        return plan
 
     def expected_position(self, t: float) -> Position:
         """Where the vehicle is expected at ``t``: its last stop arrived at by ``t``."""
@@ -227,11 +312,11 @@ def fast_best_insertion(
                 best = (delta, i, j, stops[:i] + cand, ev)
     if best is None:
         return None
-    delta, _, _, schedule, _ = best
+    delta, i, _, schedule, _ = best
     full = evaluate(plan.vehicle, schedule, trips, oracle, params)
     if not full.feasible:
         raise PlanningBug(f"suffix check accepted an infeasible insertion of {trip.id}: {full.reason}")
-    return Insertion(schedule, full, full.objective - plan.objective)
+    return Insertion(schedule, full, full.objective - plan.objective, unchanged=i)
 
 
 class InsertionPlanner:
@@ -272,6 +357,6 @@ class InsertionPlanner:
                     best = (ins.delta, i, ins)
             if best is not None:
                 _, i, ins = best
-                plans[i] = VehiclePlan.build(plans[i].vehicle, ins.schedule, by_id, oracle, params)
+                plans[i] = plans[i].inserted(ins, by_id, oracle, params)
         schedules = {p.vehicle.id: p.stops for p in plans}
         return audit(schedules, by_id, vehicles, oracle, params, time.perf_counter() - start)

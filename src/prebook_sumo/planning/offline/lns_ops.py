@@ -119,6 +119,11 @@ class PlanState:
     # with the compiled check: every vehicle's states, synchronised up to _changed[:_fleet_seen]
     _fleet: FleetPositions | None = None
     _fleet_seen: int = 0
+    # the ranks (Context.rank) of the requests not in ``where``, sorted, right as of the
+    # requests in _moved (changed in ``where`` since): built on first use (see rejected)
+    _rejected: list[int] | None = None
+    _rejected_set: set[RequestId] = field(default_factory=set)
+    _moved: set[RequestId] = field(default_factory=set)
 
     @classmethod
     def build(cls, plans: list[VehiclePlan]) -> PlanState:
@@ -139,6 +144,8 @@ class PlanState:
         for r in sorted(new - old):
             self._undo_where.setdefault(r, self.where.get(r))
             self.where[r] = i
+        if self._rejected is not None:
+            self._moved |= old ^ new
         self.objective += plan.objective - self.plans[i].objective
         self.plans[i] = plan
         self._changed.append(i)
@@ -193,7 +200,30 @@ class PlanState:
         times = self._fleet.times_to(trip, legs)
         return [int(i) for i in np.argsort(times, kind="stable")[:n]]
 
+    def rejected(self, ctx: Context) -> list[int]:
+        """The ranks of the requests no vehicle serves now, ascending: ``[ctx.rank[r] for r
+        in ctx.order if r not in self.where]``, kept up to date with the few requests each
+        change moves in or out (a scan of the day's requests was a tenth of a round). The
+        list is the state's own: do not change it."""
+        if self._rejected is None:
+            self._rejected = [k for k, r in enumerate(ctx.order) if r not in self.where]
+            self._rejected_set = {ctx.order[k] for k in self._rejected}
+        else:
+            ranks, known = self._rejected, self._rejected_set
+            for r in self._moved:
+                out = r not in self.where
+                if out and r not in known:
+                    bisect.insort(ranks, ctx.rank[r])
+                    known.add(r)
+                elif not out and r in known:
+                    del ranks[bisect.bisect_left(ranks, ctx.rank[r])]
+                    known.discard(r)
+        self._moved = set()
+        return self._rejected
+
     def rollback(self) -> None:
+        if self._rejected is not None:
+            self._moved.update(self._undo_where)
         for i, plan in self._undo.items():
             self.plans[i] = plan
             self._changed.append(i)
@@ -241,9 +271,9 @@ def pick_seed(rng: random.Random, state: PlanState, ctx: Context) -> RequestId:
     request (so the rounds go where requests are still refused: on a Manhattan day most
     hours have none, the peak hours most). ``state.where`` must not be empty."""
     if ctx.focus_rejected:
-        rejected = [r for r in ctx.order if r not in state.where]
+        rejected = state.rejected(ctx)
         if rejected:
-            near = _nearest_in_time(ctx, rng.choice(rejected), state.where.__contains__, 2)
+            near = _nearest_in_time(ctx, ctx.order[rng.choice(rejected)], state.where.__contains__, 2)
             if len(near) == 2:
                 return near[1]
     return rng.choice(list(state.where))
@@ -267,10 +297,10 @@ def remove_around_rejected(rng: random.Random, state: PlanState, ctx: Context, q
     """A rejected request and the accepted ones nearest to it in space (within
     :data:`SPACE_WINDOW`): frees the vehicles that could serve it. The rejected seed is
     returned first; :func:`remove` skips it, the round's repair retries it."""
-    rejected = [r for r in ctx.order if r not in state.where]
+    rejected = state.rejected(ctx)
     if not rejected:
         return []
-    seed = rng.choice(rejected)
+    seed = ctx.order[rng.choice(rejected)]
     return [seed, *nearest_in_space(state, ctx, seed, q)]
 
 
@@ -332,8 +362,9 @@ def remove(state: PlanState, ctx: Context, requests: Sequence[RequestId]) -> lis
     removed: list[RequestId] = []
     for i, gone in sorted(by_vehicle.items()):
         plan = state.plans[i]
-        stops = tuple(s for s in plan.stops if s.request_id not in gone)
-        shorter = VehiclePlan.build_if_feasible(plan.vehicle, stops, ctx.trips, ctx.oracle, ctx.params)
+        keep = next(k for k, s in enumerate(plan.stops) if s.request_id in gone)
+        stops = plan.stops[:keep] + tuple(s for s in plan.stops[keep:] if s.request_id not in gone)
+        shorter = plan.replaced(stops, keep, ctx.trips, ctx.oracle, ctx.params)
         if shorter is None:
             continue
         state.set_plan(i, shorter)
@@ -350,15 +381,32 @@ def rejected_to_retry(
         return []
     times = sorted(ctx.trips[r].earliest_pickup for r in removed)
     gone = set(removed)
-    rejected = (r for r in ctx.order if r not in state.where and r not in gone)
+    ranks = state.rejected(ctx)
+    # Only the first n rejected ones on either side of each removed request (in earliest
+    # pick-up order) can be among the n closest: any rejected request between a removed one
+    # and a candidate on its right is closer, or as close and earlier in the order; on its
+    # left one as close can be later in the order, so the scan also takes every further one
+    # with the n-th's earliest pick-up.
+    near: set[int] = set()
+    for r in removed:
+        p = bisect.bisect_left(ranks, ctx.rank[r])
+        for side in (range(p, len(ranks)), range(p - 1, -1, -1)):
+            taken, last = 0, None
+            for m in side:
+                k = ranks[m]
+                if ctx.order[k] in gone:
+                    continue
+                if taken >= n and ctx.times[k] != last:
+                    break
+                near.add(k)
+                taken, last = taken + 1, ctx.times[k]
 
-    def gap(r: RequestId) -> tuple[float, int]:
-        t = ctx.trips[r].earliest_pickup
+    def gap(k: int) -> tuple[float, int]:
+        t = ctx.times[k]
         j = bisect.bisect_left(times, t)
-        near = min(abs(times[m] - t) for m in (j - 1, j) if 0 <= m < len(times))
-        return near, ctx.rank[r]
+        return min(abs(times[m] - t) for m in (j - 1, j) if 0 <= m < len(times)), k
 
-    return heapq.nsmallest(n, rejected, key=gap)
+    return [ctx.order[k] for k in heapq.nsmallest(n, near, key=gap)]
 
 
 def nearest_vehicles(state: PlanState, ctx: Context, trip: TripSpec, n: int) -> list[int]:
@@ -401,10 +449,7 @@ def regret_insert(state: PlanState, ctx: Context, pool: Sequence[RequestId], k: 
             break  # nothing left can be inserted anywhere
         opts = options.pop(best_r)
         i = min(opts, key=lambda v: (opts[v].delta, v))
-        plan = state.plans[i]
-        state.set_plan(
-            i, VehiclePlan.build(plan.vehicle, opts[i].schedule, ctx.trips, ctx.oracle, ctx.params)
-        )
+        state.set_plan(i, state.plans[i].inserted(opts[i], ctx.trips, ctx.oracle, ctx.params))
         inserted += 1
         for r, o in options.items():
             if i in cands[r]:

@@ -45,9 +45,7 @@ from prebook_sumo.planning.offline.common import PlanningBug
 from prebook_sumo.planning.offline.insertion import PlanSums, VehiclePlan, fast_best_insertion
 from prebook_sumo.planning.schedule import (
     TIME_EPS,
-    Evaluation,
     Insertion,
-    Prefix,
     Schedule,
     evaluate,
     stops_for,
@@ -94,15 +92,16 @@ def insertion_at(
     params: ServiceParams,
 ) -> Insertion:
     """The insertion of ``trip`` with its pick-up before stop ``i`` and its drop-off before
-    stop ``j`` of ``plan``, evaluated on the whole schedule (the candidate the local check
-    chose: its refusal there is a bug)."""
+    stop ``j`` of ``plan``, evaluated on the whole schedule, resumed after its first ``i``
+    stops (:meth:`VehiclePlan.evaluate_from`: the same result bit for bit) (the candidate
+    the local check chose: its refusal there is a bug)."""
     pickup, dropoff = stops_for(trip)
     stops = plan.stops
     schedule: Schedule = (*stops[:i], pickup, *stops[i:j], dropoff, *stops[j:])
-    full = evaluate(plan.vehicle, schedule, trips, oracle, params)
+    full = plan.evaluate_from(i, schedule[i:], trips, oracle, params)
     if not full.feasible:
         raise PlanningBug(f"local check accepted an infeasible insertion of {trip.id}: {full.reason}")
-    return Insertion(schedule, full, full.objective - plan.objective)
+    return Insertion(schedule, full, full.objective - plan.objective, unchanged=i)
 
 
 def candidates(
@@ -275,7 +274,7 @@ def exact_best_insertion(
     plan's suffix objective) and the reference's key ``(delta, i, j)`` picks one; a window
     of one candidate is the reference's choice as it stands (the usual case). The returned
     :class:`~prebook_sumo.planning.schedule.Insertion` is the reference's: its evaluation
-    of the whole schedule is resumed from the plan's prefix (:func:`resumed_evaluation`,
+    of the whole schedule is resumed from the plan's prefix (:meth:`VehiclePlan.evaluate_from`,
     bit for bit ``evaluate``'s). Should ``evaluate`` refuse a windowed candidate (the
     premise broken), the reference itself answers. ``trips`` must contain ``trip`` and
     ``plan`` must not serve it."""
@@ -306,26 +305,9 @@ def exact_best_insertion(
             keyed.append((ev.objective - plan.suffix_objective(i, trips, oracle, params), i, j))
         _, i, j = min(keyed)
     cand = (pickup, *stops[i:j], dropoff, *stops[j:])
-    full = resumed_evaluation(plan, i, cand, trips, oracle, params)
+    full = plan.evaluate_from(i, cand, trips, oracle, params)
     if not full.feasible:
         if len(near) == 1:  # the premise broken (evaluate refuses the local check's only choice)
             return fast_best_insertion(plan, trip, trips, oracle, params)
         raise PlanningBug(f"suffix check accepted an infeasible insertion of {trip.id}: {full.reason}")
-    return Insertion(stops[:i] + cand, full, full.objective - plan.objective)
-
-
-def resumed_evaluation(
-    plan: VehiclePlan,
-    i: int,
-    suffix: Schedule,
-    trips: Mapping[RequestId, TripSpec],
-    oracle: NetworkOracle,
-    params: ServiceParams,
-) -> Evaluation:
-    """``evaluate(plan.vehicle, plan.stops[:i] + suffix, trips, oracle, params)``, bit for
-    bit, walking ``suffix`` only: the prefix's times are ``plan.states[i]`` and its running
-    sums :class:`~prebook_sumo.planning.offline.insertion.PlanSums` (the same additions in
-    the same order as :func:`~prebook_sumo.planning.schedule.evaluate`'s; tests compare)."""
-    sums = plan.sums(trips, oracle)
-    prefix = Prefix(sums.distance[i], sums.lateness[i], sums.served[: sums.served_before[i]])
-    return evaluate(plan.states[i], suffix, trips, oracle, params, prefix=prefix)
+    return Insertion(stops[:i] + cand, full, full.objective - plan.objective, unchanged=i)
