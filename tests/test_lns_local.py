@@ -195,8 +195,9 @@ def _slow_nearest(self, trip, ctx, n):
 @pytest.mark.parametrize("oracle", ORACLES, ids=ORACLES.keys())
 @pytest.mark.parametrize("seed", range(3))
 def test_lns_with_the_fast_paths_is_the_lns_with_the_reference(oracle, seed, monkeypatch):
-    """The same rounds, plan and objective as with fast_best_insertion and uncached
-    nearest vehicles (the slow reference), for a fixed seed and number of rounds."""
+    """The same rounds, plan and objective as with fast_best_insertion's choices and
+    objective changes (evaluated on the whole schedule) and uncached nearest vehicles (the
+    slow reference), for a fixed seed and number of rounds."""
     from prebook_sumo.config import LnsConfig
     from prebook_sumo.planning.offline import lns_ops
     from prebook_sumo.planning.offline.lns import LnsPlanner
@@ -215,8 +216,16 @@ def test_lns_with_the_fast_paths_is_the_lns_with_the_reference(oracle, seed, mon
         planner = LnsPlanner(config, InsertionPlanner(InsertionConfig(n_insert_max_v=2)))
         return planner(trips, vehicles, net, PARAMS), planner.last_stats
 
+    def reference_choice(plan, trip, ctx):
+        """fast_best_insertion's (i, j), with its evaluated objective change."""
+        ins = fast_best_insertion(plan, trip, ctx.trips, ctx.oracle, ctx.params)
+        if ins is None:
+            return None
+        j = next(k for k, s in enumerate(ins.schedule) if s.request_id == trip.id and k > ins.unchanged) - 1
+        return lns_ops.Option(ins.delta, ins.unchanged, j)
+
     fast, fast_stats = plan()
-    monkeypatch.setattr(lns_ops, "local_best_insertion", fast_best_insertion)
+    monkeypatch.setattr(lns_ops, "local_choice", reference_choice)
     monkeypatch.setattr(lns_ops.PlanState, "nearest", _slow_nearest)
     slow, slow_stats = plan()
     assert fast.schedules == slow.schedules

@@ -225,9 +225,35 @@ class VehiclePlan:
     ) -> VehiclePlan:
         """The plan of ``ins``, an insertion into this plan, rebuilt from its pick-up on
         (:meth:`replaced`); an infeasible one is a bug of whoever found it."""
-        plan = self.replaced(ins.schedule, ins.unchanged, trips, oracle, params)
+        return self._checked(ins.schedule, ins.unchanged, trips, oracle, params)
+
+    def insert_at(
+        self,
+        trip: TripSpec,
+        i: int,
+        j: int,
+        trips: Mapping[RequestId, TripSpec],
+        oracle: NetworkOracle,
+        params: ServiceParams,
+    ) -> VehiclePlan:
+        """The plan with ``trip``'s pick-up before stop ``i`` and its drop-off before stop
+        ``j``, evaluated from stop ``i`` on (:meth:`replaced`); an infeasible one is a bug
+        of the check that chose it."""
+        pickup, dropoff = stops_for(trip)
+        stops = self.stops
+        return self._checked((*stops[:i], pickup, *stops[i:j], dropoff, *stops[j:]), i, trips, oracle, params)
+
+    def _checked(
+        self,
+        stops: Schedule,
+        keep: int,
+        trips: Mapping[RequestId, TripSpec],
+        oracle: NetworkOracle,
+        params: ServiceParams,
+    ) -> VehiclePlan:
+        plan = self.replaced(stops, keep, trips, oracle, params)
         if plan is None:
-            ev = evaluate(self.vehicle, ins.schedule, trips, oracle, params)
+            ev = evaluate(self.vehicle, stops, trips, oracle, params)
             raise PlanningBug(f"vehicle {self.vehicle.id}: schedule became infeasible ({ev.reason})")
         return plan
 

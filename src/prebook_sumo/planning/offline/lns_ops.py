@@ -14,11 +14,12 @@ insertion (I) or FBO's window by window view missed:
 * **rejected**: a rejected pre-booking and the accepted requests nearest to it in space
   and time (frees the vehicles that could take it; the repair retries it).
 
-Every move goes through :class:`~prebook_sumo.planning.offline.insertion.VehiclePlan` and
-:func:`~prebook_sumo.planning.offline.local_insert.local_best_insertion`, i.e. through
-:func:`~prebook_sumo.planning.schedule.evaluate`: the local check only picks the insertion,
-which ``evaluate`` re-checks on the whole schedule, and a schedule is only ever replaced by
-one that ``evaluate`` found feasible, so no round can make the plan infeasible. A round's
+Every move goes through :class:`~prebook_sumo.planning.offline.insertion.VehiclePlan`,
+i.e. through :func:`~prebook_sumo.planning.schedule.evaluate`: the local check
+(:func:`~prebook_sumo.planning.offline.local_insert.candidates`) only picks an insertion
+(:class:`Option`), the one applied is evaluated (from its first changed stop on, the same
+bits as the whole schedule's), and a schedule is only ever replaced by one that
+``evaluate`` found feasible, so no round can make the plan infeasible. A round's
 cost depends on the part of the schedules it changes: the local check stops where the
 times agree with the plan again, and a request's nearest vehicles are re-timed only for the
 vehicles changed since it was last asked (:meth:`PlanState.nearest`).
@@ -42,14 +43,13 @@ import numpy as np
 from prebook_sumo.model import RequestId, ServiceParams, StopKind, TripSpec
 from prebook_sumo.network.oracle import NetworkOracle
 from prebook_sumo.planning.offline.insertion import VehiclePlan
-from prebook_sumo.planning.offline.local_insert import local_best_insertion
+from prebook_sumo.planning.offline.local_insert import candidates
 from prebook_sumo.planning.offline.local_kernel import (
     FleetPositions,
     NetLegs,
     PlanArrays,
-    compiled_best_insertion,
+    compiled_choice,
 )
-from prebook_sumo.planning.schedule import Insertion
 
 SPACE_WINDOW = 1800.0
 """Space-related removal looks at requests at most this far apart in earliest pick-up [s]:
@@ -93,6 +93,32 @@ class Context:
         )
 
 
+@dataclass(frozen=True, slots=True)
+class Option:
+    """The cheapest insertion of a request into one vehicle's current plan, as the local
+    check finds it: the pick-up before stop ``i``, the drop-off before stop ``j``, and
+    ``delta``, the objective change from the check's running sums (``evaluate``'s up to
+    rounding, tested). Why not an evaluated :class:`~prebook_sumo.planning.schedule.
+    Insertion`: a round asks for ~1,000 options and applies a few, and evaluating each
+    option's whole schedule was a quarter of a round; the option applied is evaluated
+    (:meth:`VehiclePlan.insert_at`), so no plan is ever taken unchecked."""
+
+    delta: float
+    i: int
+    j: int
+
+
+def local_choice(plan: VehiclePlan, trip: TripSpec, ctx: Context) -> Option | None:
+    """The local check's cheapest insertion of ``trip`` into ``plan``, ties by ``(i, j)``
+    (:func:`~prebook_sumo.planning.offline.local_insert.candidates`, or its compiled twin,
+    the same bits)."""
+    if ctx.legs is None:
+        found = min(candidates(plan, trip, ctx.trips, ctx.oracle, ctx.params), default=None)
+    else:
+        found = compiled_choice(plan, trip, ctx.trips, ctx.oracle, ctx.params, ctx.legs)
+    return None if found is None else Option(*found)
+
+
 @dataclass
 class PlanState:
     """The current plan: one :class:`VehiclePlan` per vehicle, who serves whom, and an undo
@@ -107,7 +133,7 @@ class PlanState:
     # vehicle -> its last two plans, each with the best insertion of every request tried
     # into it: a rejected pre-booking retried in many rounds is re-checked only against
     # changed vehicles, and a rolled-back vehicle gets its old memo back
-    _insertions: dict[int, list[tuple[VehiclePlan, dict[RequestId, Insertion | None]]]] = field(
+    _insertions: dict[int, list[tuple[VehiclePlan, dict[RequestId, Option | None]]]] = field(
         default_factory=dict
     )
     # every vehicle whose plan was replaced (set_plan, rollback), in order; and per request
@@ -150,10 +176,9 @@ class PlanState:
         self.plans[i] = plan
         self._changed.append(i)
 
-    def best_insertion(self, i: int, trip: TripSpec, ctx: Context) -> Insertion | None:
-        """:func:`local_best_insertion` of ``trip`` into vehicle ``i``'s current plan (or its
-        compiled twin, the same insertion), memoised per plan object (plans are never
-        changed in place, only replaced)."""
+    def best_insertion(self, i: int, trip: TripSpec, ctx: Context) -> Option | None:
+        """:func:`local_choice` of ``trip`` into vehicle ``i``'s current plan, memoised per
+        plan object (plans are never changed in place, only replaced)."""
         plan = self.plans[i]
         recent = self._insertions.setdefault(i, [])
         memo = next((m for p, m in recent if p is plan), None)
@@ -161,12 +186,7 @@ class PlanState:
             memo = {}
             recent[:] = [(plan, memo), *recent[:1]]
         if trip.id not in memo:
-            if ctx.legs is None:
-                memo[trip.id] = local_best_insertion(plan, trip, ctx.trips, ctx.oracle, ctx.params)
-            else:
-                memo[trip.id] = compiled_best_insertion(
-                    plan, trip, ctx.trips, ctx.oracle, ctx.params, ctx.legs
-                )
+            memo[trip.id] = local_choice(plan, trip, ctx)
         return memo[trip.id]
 
     def nearest(self, trip: TripSpec, ctx: Context, n: int) -> list[int]:
@@ -424,7 +444,7 @@ def regret_insert(state: PlanState, ctx: Context, pool: Sequence[RequestId], k: 
     first; ties: the cheaper insertion, then the earlier request. After an insertion only
     that vehicle's options are recomputed."""
     cands: dict[RequestId, list[int]] = {}
-    options: dict[RequestId, dict[int, Insertion]] = {}
+    options: dict[RequestId, dict[int, Option]] = {}
     for r in pool:
         cands[r] = nearest_vehicles(state, ctx, ctx.trips[r], n_vehicles)
         options[r] = {}
@@ -449,7 +469,9 @@ def regret_insert(state: PlanState, ctx: Context, pool: Sequence[RequestId], k: 
             break  # nothing left can be inserted anywhere
         opts = options.pop(best_r)
         i = min(opts, key=lambda v: (opts[v].delta, v))
-        state.set_plan(i, state.plans[i].inserted(opts[i], ctx.trips, ctx.oracle, ctx.params))
+        at = opts[i]
+        plan = state.plans[i].insert_at(ctx.trips[best_r], at.i, at.j, ctx.trips, ctx.oracle, ctx.params)
+        state.set_plan(i, plan)
         inserted += 1
         for r, o in options.items():
             if i in cands[r]:
