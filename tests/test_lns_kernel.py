@@ -253,3 +253,44 @@ def test_plan_arrays_hold_the_plans_sums_and_the_nets_loops(net):
     for e in found.tolist():
         t, d, _ = net._loop_of(e)
         assert (legs.edges[_LOOP_T, e], legs.edges[_LOOP_D, e]) == (t, d)
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_compiled_space_neighbours_are_the_python_rules(net, seed):
+    """The requests closest in space to every request (the space-related removal) are the
+    Python rule's, in its order, as requests leave and rejoin the plan (equal positions
+    give equal distances: ties by rank)."""
+    from prebook_sumo.planning.offline.lns_ops import Context, PlanState, nearest_in_space
+
+    plans, trips, _, memo = _plans(net, 300 + seed, n_vehicles=4)
+    plans = [p for p in plans if p.vehicle.time == 0.0]  # whole days only (no request twice)
+    fast = Context.build(trips, memo, TIGHT, kernel="compiled")
+    slow = Context.build(trips, memo, TIGHT, kernel="python")
+    assert fast.legs is not None and slow.legs is None
+    state = PlanState.build(list(plans))
+    rng = random.Random(seed)
+    compared = 0
+    for _ in range(12):
+        state.begin()
+        i = rng.randrange(len(state.plans))
+        picks = [s.request_id for s in state.plans[i].stops if s.kind is StopKind.PICKUP]
+        if picks:
+            gone = rng.choice(picks)
+            stops = tuple(s for s in state.plans[i].stops if s.request_id != gone)
+            new = VehiclePlan.build_if_feasible(state.plans[i].vehicle, stops, trips, memo, TIGHT)
+            if new is not None:
+                state.set_plan(i, new)
+        for r in rng.sample(list(trips), 10):
+            for n in (1, 3, 10, 100):
+                got = nearest_in_space(state, fast, r, n)
+                assert got == nearest_in_space(state, slow, r, n)
+                compared += len(got)
+        if rng.random() < 0.5:
+            state.rollback()
+    assert compared
+    # every request served: no rejected one to leave out
+    served = {r: trips[r] for r in state.where}
+    fast, slow = (Context.build(served, memo, TIGHT, kernel=k) for k in ("compiled", "python"))
+    assert not state.rejected(fast)
+    for r in served:
+        assert nearest_in_space(state, fast, r, 5) == nearest_in_space(state, slow, r, 5)

@@ -148,6 +148,7 @@ class PlanState:
     # the ranks (Context.rank) of the requests not in ``where``, sorted, right as of the
     # requests in _moved (changed in ``where`` since): built on first use (see rejected)
     _rejected: list[int] | None = None
+    _rejected_of: tuple[RequestId, ...] | None = None  # the Context.order of those ranks
     _rejected_set: set[RequestId] = field(default_factory=set)
     _moved: set[RequestId] = field(default_factory=set)
 
@@ -225,7 +226,8 @@ class PlanState:
         in ctx.order if r not in self.where]``, kept up to date with the few requests each
         change moves in or out (a scan of the day's requests was a tenth of a round). The
         list is the state's own: do not change it."""
-        if self._rejected is None:
+        if self._rejected is None or self._rejected_of is not ctx.order:
+            self._rejected_of = ctx.order
             self._rejected = [k for k, r in enumerate(ctx.order) if r not in self.where]
             self._rejected_set = {ctx.order[k] for k in self._rejected}
         else:
@@ -331,6 +333,14 @@ def nearest_in_space(state: PlanState, ctx: Context, seed: RequestId, n: int) ->
     k = ctx.rank[seed]
     lo = bisect.bisect_left(ctx.times, ctx.times[k] - SPACE_WINDOW)
     hi = bisect.bisect_right(ctx.times, ctx.times[k] + SPACE_WINDOW)
+    if ctx.legs is not None:  # the same rule compiled (SUMO nets)
+        rejected = state.rejected(ctx)
+        keep = np.ones(hi - lo, dtype=bool)
+        keep[k - lo] = False
+        out = rejected[bisect.bisect_left(rejected, lo) : bisect.bisect_left(rejected, hi)]
+        keep[np.asarray(out, dtype=np.int64) - lo] = False
+        ranks = np.flatnonzero(keep) + lo
+        return [ctx.order[int(r)] for r in ctx.legs.closest_pairs(ctx.order, ctx.trips, k, ranks, n)]
     dist = ctx.oracle.distance
 
     def far(r: RequestId) -> tuple[float, int]:

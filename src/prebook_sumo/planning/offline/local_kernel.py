@@ -43,7 +43,7 @@ compares the two on the demo net.
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -100,6 +100,8 @@ class NetLegs:
         self.arrays = (self.t_rows, self.d_rows, self.edges, self.arc_ptr, self.arc_to, self.arc_td)
         self._trips: dict[RequestId, tuple[np.ndarray, np.ndarray]] = {}
         self._params: tuple[ServiceParams, np.ndarray] | None = None
+        # (order, edges, offsets) of every request's origin and destination, for closest_pairs
+        self._ends: tuple[Sequence[RequestId], np.ndarray, np.ndarray] | None = None
 
     @classmethod
     def of(cls, oracle: NetworkOracle) -> NetLegs | None:
@@ -138,6 +140,29 @@ class NetLegs:
             )
             got = self._trips[trip.id] = (qf, qi)
         return got
+
+    def closest_pairs(
+        self,
+        order: Sequence[RequestId],
+        trips: Mapping[RequestId, TripSpec],
+        seed: int,
+        ranks: np.ndarray,
+        n: int,
+    ) -> np.ndarray:
+        """The ``n`` of ``ranks`` (positions in ``order``) whose request's origin and
+        destination are closest to those of ``order[seed]``: by the distance between the
+        origins plus the one between the destinations (each the network's, bit for bit),
+        ties by rank; the space-related removal's rule, for the ~1,000 requests of an hour
+        in one compiled call."""
+        if self._ends is None or self._ends[0] is not order:
+            index = self.net._idx
+            req = [trips[r].request for r in order]
+            e = np.array([[index(q.origin.edge), index(q.destination.edge)] for q in req], dtype=np.int64)
+            x = np.array([[q.origin.offset, q.destination.offset] for q in req], dtype=np.float64)
+            self._ends = (order, e, x)
+        _, e, x = self._ends
+        d = _pair_distances(e, x, seed, ranks, *self.arrays)
+        return ranks[np.lexsort((ranks, d))[:n]]
 
     def params(self, params: ServiceParams) -> np.ndarray:
         """The kernel's parameters (kept for the last ``params`` asked: one per search)."""
@@ -578,6 +603,30 @@ def _best(
             if cost < best or (cost == best and (i < best_i or (i == best_i and j < best_j))):
                 best, best_i, best_j = cost, i, j
     return best, best_i, best_j
+
+
+@njit(cache=True)
+def _pair_distances(
+    e: np.ndarray,
+    x: np.ndarray,
+    seed: int,
+    ranks: np.ndarray,
+    t_rows: np.ndarray,
+    d_rows: np.ndarray,
+    ed: np.ndarray,
+    arc_ptr: np.ndarray,
+    arc_to: np.ndarray,
+    arc_td: np.ndarray,
+) -> np.ndarray:
+    """Per rank ``k``: distance(origin of ``seed``, origin of ``k``) + distance(destination
+    of ``seed``, destination of ``k``), as ``SumoNetwork.distance`` computes them."""
+    out = np.empty(len(ranks))
+    for m in range(len(ranks)):
+        k = ranks[m]
+        a = _leg(t_rows, d_rows, ed, arc_ptr, arc_to, arc_td, e[seed, 0], x[seed, 0], e[k, 0], x[k, 0])[1]
+        b = _leg(t_rows, d_rows, ed, arc_ptr, arc_to, arc_td, e[seed, 1], x[seed, 1], e[k, 1], x[k, 1])[1]
+        out[m] = a + b
+    return out
 
 
 @njit(cache=True)
