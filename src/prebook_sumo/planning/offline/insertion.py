@@ -142,24 +142,18 @@ class VehiclePlan:
         vehicle: VehicleState, start: VehicleState, stops: Schedule, ev: Evaluation
     ) -> tuple[list[VehicleState], list[int]]:
         """The states and loads from ``start`` on, after each of ``stops`` (``ev``: their
-        evaluation from ``start``, with timings)."""
-        onboard = {ob.request_id: ob.pickup_time for ob in start.onboard}
+        evaluation from ``start``, with timings). A passenger's :class:`Onboard` is made
+        once, at the pick-up, and shared by the states while on board (they are frozen)."""
+        onboard = {ob.request_id: ob for ob in start.onboard}
         states = [start]
         loads = [len(onboard)]
+        vid, end = vehicle.id, vehicle.end_constraint
         for stop, timing in zip(stops, ev.timings, strict=True):
             if stop.kind is StopKind.PICKUP:
-                onboard[stop.request_id] = timing.service_start
+                onboard[stop.request_id] = Onboard(stop.request_id, timing.service_start)
             else:
                 del onboard[stop.request_id]
-            states.append(
-                VehicleState(
-                    vehicle.id,
-                    stop.position,
-                    timing.departure,
-                    tuple(Onboard(r, p) for r, p in onboard.items()),
-                    vehicle.end_constraint,
-                )
-            )
+            states.append(VehicleState(vid, stop.position, timing.departure, tuple(onboard.values()), end))
             loads.append(len(onboard))
         return states, loads
 
