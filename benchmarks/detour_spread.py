@@ -26,15 +26,23 @@ from prebook_sumo.network.learned_times import LEARNED_FILE, LearnedTimes, load_
 from prebook_sumo.network.oracle import SumoNetwork
 
 
-def spreads(run: Path) -> pd.DataFrame:
-    """Every served ride of ``run`` with the mean and sd of its direct drive."""
+def learned_net(run: Path) -> tuple[SumoNetwork, dict]:
+    """The run's net on the learned times at the middle of its window, with z = 1 (a
+    time asked for is mean + 1 sd; ``expected_times`` gives the mean) and the run's leg
+    overhead, and its config."""
     cfg = yaml.safe_load((run / "config.resolved.yaml").read_text())
-    net = SumoNetwork(Path(cfg["network"]["net_file"]))
+    net = SumoNetwork(Path(cfg["network"]["net_file"]), leg_overhead=float(cfg["network"]["leg_overhead"]))
     model = LearnedTimes(net.free_time, net.speed, net.edge_to_signal, net.arc_of, net.arc_fixed, net.arc_src)
     load_learned(run / LEARNED_FILE, model, net_fingerprint(net.edge_ids, net.arc_src))
     t_mid = (cfg["simulation"]["start"] + cfg["simulation"]["end"]) / 2
     est = model.estimate(t_mid, net.factors.at(t_mid))
     net.set_learned_edge_times(est.mean, est.var, est.turn_extra, 1.0, est.wait)  # z = 1: + 1 sd
+    return net, cfg
+
+
+def spreads(run: Path) -> pd.DataFrame:
+    """Every served ride of ``run`` with the mean and sd of its direct drive."""
+    net, cfg = learned_net(run)
     served = pd.read_csv(run / "requests.csv")
     served = served[served["status"] == "served"]
     rows = []

@@ -8,6 +8,7 @@ import subprocess
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 import pytest
 
 from prebook_sumo.config import load_config
@@ -404,3 +405,30 @@ def test_the_detour_limit_can_be_checked_on_a_higher_quantile(demo_network) -> N
     assert info["detour_quantile"] == 0.97 and info["detour_z"] == fresh.detour_z
     plain = LearnedTimesUpdater(load_config(DEMO_CONFIG, mode), SumoNetwork(DEMO_NET, leg_overhead=0.0))
     assert plain.detour_z == 0.0 and plain.kpis()["learned_travel_times"]["detour_z"] is None
+
+
+def test_etas_timed_through_the_signal_plans_are_closer_and_change_no_decision(
+    tmp_path: Path, signal_net: Path
+) -> None:
+    """The same 35 minutes with signals and background traffic, once with the ETAs timed
+    through the fixed-time signal plans: every stop is reached at the same time (the
+    planners, the promises and the learned z keep their times), and the ETAs miss the
+    realized arrivals by less than the learned means do."""
+    net = SumoNetwork(signal_net)
+    trips = synthetic_requests(
+        net.edge_ids, net.length.tolist(), net.distance, start=0.0, end=3000.0, rate_per_hour=800,
+        min_direct_distance=300.0, rng=random.Random(5),
+    )  # fmt: skip
+    bg = tmp_path / "bg.csv"
+    write_requests(bg, trips)
+    learned_mode = ["network.travel_times=learned", "network.learned_min_drives=300"]
+    plain = _run(tmp_path / "plain", signal_net, bg, learned_mode)
+    timed = _run(tmp_path / "timed", signal_net, bg, [*learned_mode, "network.signal_timed_etas=true"])
+    stops = {k: pd.read_csv(tmp_path / k / "vehicle_stops.csv") for k in ("plain", "timed")}
+    same = ["vehicle", "edge", "offset", "arrival", "departure", "kind", "boarded", "alighted", "plan_time"]
+    pd.testing.assert_frame_equal(stops["plain"][same], stops["timed"][same])
+    assert (stops["plain"]["planned_arrival"] != stops["timed"]["planned_arrival"]).mean() > 0.5
+    assert plain["learned_travel_times"]["z"] == timed["learned_travel_times"]["z"]
+    err_plain = plain["eta_error"]["relative_abs_median"]
+    err_timed = timed["eta_error"]["relative_abs_median"]
+    assert err_timed < 0.8 * err_plain, (err_timed, err_plain)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import statistics
 import subprocess
 import xml.etree.ElementTree as ET
@@ -11,6 +12,7 @@ import pytest
 
 from prebook_sumo.data.netbuild import Manifest, build_net
 from prebook_sumo.errors import NetworkError
+from prebook_sumo.network.signal_plans import SignalPlans
 
 pytestmark = pytest.mark.sumo
 
@@ -133,3 +135,79 @@ def test_signal_cycle_out_of_range_is_refused(tmp_path: Path) -> None:
     src = manhattan_grid(tmp_path / "grid.xml")
     with pytest.raises(NetworkError, match="cycle"):
         build_net(src, tmp_path / "bad", kind="matsim", traffic_lights="coordinated", signal_cycle=500)
+
+
+def test_signal_plans_say_when_sumo_shows_green(nets: dict[str, Manifest]) -> None:
+    """Every signalled turn of the coordinated net is green in the plans exactly when SUMO
+    shows it green, over two cycles (offsets included)."""
+    import libsumo
+
+    net_file = Path(nets["coordinated"].net_file)
+    plans = SignalPlans.from_net(net_file)
+    assert len({t.tls for t in plans.turns.values()}) == nets["coordinated"].traffic_lights
+    wrong, checked = [], 0
+    libsumo.start(["sumo", "-n", str(net_file), "--no-step-log", "true", "--no-warnings", "true"])
+    try:
+        for _ in range(180):
+            libsumo.simulationStep()  # (the first step shows every plan's first phase)
+            t = libsumo.simulation.getTime()
+            states = {
+                tls: libsumo.trafficlight.getRedYellowGreenState(tls)
+                for tls in libsumo.trafficlight.getIDList()
+            }
+            for key, turn in plans.turns.items():
+                checked += 1
+                if turn.green(t) != (states[turn.tls][turn.link] in "Gg"):
+                    wrong.append((t, key))
+                if turn.green(t) and turn.wait(t) != 0.0:
+                    wrong.append((t, key, "waits on green"))
+    finally:
+        libsumo.close()
+    assert checked > 10_000 and not wrong, wrong[:5]
+
+
+def _edge(net: object, a: str, b: str) -> str:
+    return next(e.getID() for e in net.getNode(a).getOutgoing() if e.getToNode().getID() == b)  # type: ignore[attr-defined]
+
+
+def test_a_drive_timed_through_the_plans_meets_sumos_red_lights(
+    nets: dict[str, Manifest], tmp_path: Path
+) -> None:
+    """A single car along a street, down an avenue and along another street (7 signals),
+    started every 10 s over a cycle: the drive timed through the plans is within seconds
+    of SUMO's, where one time for all starts misses by red phases."""
+    import sumolib
+
+    net_file = Path(nets["coordinated"].net_file)
+    net = sumolib.net.readNet(str(net_file))
+    plans = SignalPlans.from_net(net_file)
+    nodes = ["n10_0", *(f"n{i}_1" for i in range(10, 4, -1)), "n5_2", "n5_3"]  # avenue 1 runs south
+    route = [_edge(net, a, b) for a, b in itertools.pairwise(nodes)]
+    assert sum(1 for a, b in itertools.pairwise(route) if (a, b) in plans.turns) >= 7
+    departs = list(range(0, 90, 10))
+    rou = tmp_path / "car.rou.xml"
+    rou.write_text(
+        '<routes><vType id="car" speedDev="0" sigma="0"/>'
+        + "".join(
+            f'<vehicle id="c{d}" type="car" depart="{d}" departPos="0" departSpeed="max" '
+            f'arrivalPos="max"><route edges="{" ".join(route)}"/></vehicle>'
+            for d in departs
+        )
+        + "</routes>"
+    )
+    tripinfo = tmp_path / "car.tripinfo.xml"
+    subprocess.run(
+        ["sumo", "-n", str(net_file), "-r", str(rou), "--tripinfo-output", str(tripinfo),
+         "--no-step-log", "true", "--no-warnings", "true", "--seed", "1"],
+        check=True, capture_output=True,
+    )  # fmt: skip
+    trips = ET.parse(tripinfo).getroot().iter("tripinfo")
+    real = {int(t.get("id", "c")[1:]): float(t.get("duration", "nan")) for t in trips}
+    speeds = {e.getID(): e.getSpeed() for e in net.getEdges()}
+    end = net.getEdge(route[-1]).getLength()
+    timed = {d: plans.drive(route, 0.0, end, float(d), speeds.__getitem__) - d for d in departs}
+    err_timed = [abs(timed[d] - real[d]) for d in departs]
+    err_one = [abs(statistics.mean(real.values()) - real[d]) for d in departs]
+    assert max(real.values()) - min(real.values()) > 20.0, real  # the start matters
+    assert max(err_timed) < 12.0, (timed, real)
+    assert statistics.mean(err_timed) < 0.5 * statistics.mean(err_one), (timed, real)

@@ -171,6 +171,15 @@ class NetworkConfig:
         "travel_times=live: multiply the live times by the median ratio of realized to planned "
         "time of the fleet's recent legs (what snapshots miss, e.g. red lights on empty edges)",
     )
+    signal_timed_etas: bool = _f(
+        False,
+        "time the ETAs (each stop's planned arrival in vehicle_stops.csv and the ETA error) through "
+        "the net's fixed-time signal plans: the oracle's route at each edge's running speed, waiting "
+        "at each red light for green (+4 s), plus leg_overhead; the planners, the promises and the "
+        "learned z keep the network's own times, so decisions do not change. Manhattan morning peak, "
+        "coordinated signals: |abs| median 10.6 -> 4.6 % of the stop-to-stop drives "
+        "(benchmarks/results/ride_delays.md); on a net without signals the same as running speeds",
+    )
 
 
 @dataclass(frozen=True)

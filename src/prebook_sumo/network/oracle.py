@@ -303,6 +303,13 @@ class SumoNetwork:
         time, hourly factor included)."""
         return metres / self._eff_speed[self._idx(edge)] * self.factors.at(t)
 
+    def running_speed(self, edge: EdgeId, t: float = 0.0) -> float:
+        """Speed of driving ``edge`` [m/s] at ``t`` without the wait at its end (the learned
+        times' split of the mean; otherwise the edge's mean speed over the hourly factor):
+        what a drive timed through the signal plans
+        (:class:`~prebook_sumo.network.signal_plans.SignalPlans`) needs."""
+        return float(self._run_speed[self._idx(edge)]) / self.factors.at(t)
+
     def distance(self, a: Position, b: Position) -> float:
         return self._between(a, b)[1]
 

@@ -28,7 +28,8 @@ from prebook_sumo.model import (
     VehiclePhase,
     VehicleState,
 )
-from prebook_sumo.network.oracle import SumoNetwork
+from prebook_sumo.network.oracle import NetworkOracle, SumoNetwork
+from prebook_sumo.network.signal_plans import SignalPlans, SignalTimedOracle
 from prebook_sumo.planning.operator import Operator
 from prebook_sumo.planning.schedule import Schedule, make_trip, relaxed_arrivals
 from prebook_sumo.results.repositionings import RepositionRow
@@ -64,6 +65,10 @@ class Dispatch:
         self.repositioned_for: set[RequestId] = set()
         self.planned_offline: set[RequestId] = set()  # answered at the start, not in a batch
         self.reposition_log: list[RepositionRow] = []  # repositionings.csv (for the report)
+        # the oracle of the ETAs: the network's own times, or timed through the signal plans
+        self.eta_oracle: NetworkOracle = network
+        if cfg.network.signal_timed_etas:
+            self.eta_oracle = SignalTimedOracle(network, SignalPlans.from_net(network.net_file))
 
     def prebook(self, t: float) -> None:
         """Plan every pre-booking made by ``t`` at the start (the offline planner)."""
@@ -146,10 +151,14 @@ class Dispatch:
         with self.network.expected_times():  # an ETA is the expected arrival, not a quantile
             trips, params = self.operator.trips, self.params
             arrivals = relaxed_arrivals(state, veh.queue, trips, self.network, params)
-        if arrivals is not None:
+            etas = arrivals
+            if arrivals is not None and self.eta_oracle is not self.network:
+                etas = relaxed_arrivals(state, veh.queue, trips, self.eta_oracle, params)
+        if arrivals is not None and etas is not None:
             learn = self.service.times.learns_legs
             sd = self._leg_sd(state, veh.queue[0].position) if learn and veh.queue else 0.0
-            veh.remember_plan(t, arrivals, learn=learn, leg_sd=sd)
+            # the learned z is of errors against the mean the planners add z sd to
+            veh.remember_plan(t, etas, learn=learn, leg_sd=sd, leg_arrival=arrivals[0] if arrivals else None)
 
     def _leg_sd(self, state: VehicleState, to: Position) -> float:
         """The standard deviation the oracle gives the drive to the next stop (0 unless

@@ -195,17 +195,27 @@ class Vehicle:
         phase = self.phase
         return phase is not P.DRIVING and self.service_end <= t and (bool(self.queue) or phase is P.SERVING)
 
-    def remember_plan(self, t: float, arrivals: Sequence[float], *, learn: bool, leg_sd: float = 0.0) -> None:
-        """The arrival times the new plan (made at ``t``) predicts for its queue; with
-        ``learn``, a pure drive to the next stop is kept for the live ETA correction (not
-        spans over several stops, not the pre-booking plan), with the standard deviation
-        ``leg_sd`` the oracle gave it (learned times: the width of their quantile)."""
+    def remember_plan(
+        self,
+        t: float,
+        arrivals: Sequence[float],
+        *,
+        learn: bool,
+        leg_sd: float = 0.0,
+        leg_arrival: float | None = None,
+    ) -> None:
+        """The arrival times the new plan (made at ``t``) predicts for its queue (the ETAs);
+        with ``learn``, a pure drive to the next stop is kept for the live ETA correction
+        (not spans over several stops, not the pre-booking plan), with the standard
+        deviation ``leg_sd`` the oracle gave it (learned times: the width of their quantile)
+        and its arrival on the planners' mean ``leg_arrival`` (default: the ETA)."""
         for s, arrival in zip(self.queue, arrivals, strict=True):
             self.planned_arrival[(s.request_id, s.kind)] = (t, arrival)
         if learn and self.queue and not self.phase.at_stop:
             key = (self.queue[0].request_id, self.queue[0].kind)
             if self.leg_plan is None or self.leg_plan[0] != key:
-                self.leg_plan = (key, t, arrivals[0], leg_sd)
+                mean = arrivals[0] if leg_arrival is None else leg_arrival
+                self.leg_plan = (key, t, mean, leg_sd)
 
     def divertible_time(self, t: float) -> float:
         """At a stop: when it can next follow a new plan (now if parked)."""
