@@ -266,6 +266,11 @@ CASES: list[Case] = [
         "operator.offline_travel_time_factor=2.5",
     ),
     override(
+        "set_signal_timed_etas_without_learned_times",
+        r"--set network\.signal_timed_etas: .* needs network\.travel_times = learned \(it is factors\)",
+        "network.signal_timed_etas=true",
+    ),
+    override(
         "set_offline_factor_out_of_range",
         r"--set operator\.offline_travel_time_factor = 0 is out of range",
         "operator.offline_travel_times=constant",

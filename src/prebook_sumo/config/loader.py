@@ -254,6 +254,12 @@ def _check_cross_fields(cfg: Config, ctx: _Ctx) -> None:
                 f"{blame('network.learned_warm_start', 'network.travel_times')}network.learned_warm_start "
                 f"needs network.travel_times = learned (it is {net.travel_times})"
             )
+    if net.signal_timed_etas and net.travel_times != "learned":
+        raise ConfigError(
+            f"{blame('network.signal_timed_etas', 'network.travel_times')}network.signal_timed_etas "
+            f"needs network.travel_times = learned (it is {net.travel_times}): only the learned times "
+            "split an edge's mean into driving and the wait at its end, so the signals are not counted twice"
+        )
     bg = cfg.background.file
     if bg is not None:
         _check_input_file(bg, "background.file", at)

@@ -173,7 +173,8 @@ class NetworkConfig:
     )
     signal_timed_etas: bool = _f(
         False,
-        "time the ETAs (each stop's planned arrival in vehicle_stops.csv and the ETA error) through "
+        "travel_times=learned: time the ETAs (each stop's planned arrival in vehicle_stops.csv and "
+        "the ETA error) through "
         "the net's fixed-time signal plans: the oracle's route at each edge's running speed, waiting "
         "at each red light for green (+4 s), plus leg_overhead; the planners, the promises and the "
         "learned z keep the network's own times, so decisions do not change. Manhattan morning peak, "
