@@ -19,6 +19,7 @@ detour promise with those that kept it.
     python benchmarks/ride_delays.py table output/t16/trace
     python benchmarks/ride_delays.py tails output/t16/trace
     python benchmarks/ride_delays.py signals output/t16/trace
+    python benchmarks/ride_delays.py etas output/t16/trace output/t16/timed --planned-from 25200 25800
 
 ``tails`` asks whether the learned spread is calibrated and what it implies for rides
 alone. Every stop-to-stop drive planned when the vehicle pulled out of a stop and not
@@ -34,6 +35,10 @@ breaking, summed per fifth of sd / mean against the broken ones counted.
 vehicle pulled out of its stop, each edge at its learned running speed, each red light
 waited for, plus the leg overhead; the error of that time against the learned mean's, relative to the
 mean, per class of the mean (``--lost-time`` seconds lost per stop at a red light).
+
+``etas`` gives the runs' ETA error KPI (``kpis.json``'s ``eta_error``, the same function)
+over the stops whose plan was made from each ``--planned-from`` time on: a cold start plans
+its first minutes on the hourly factors, before the learned times exist.
 """
 
 from __future__ import annotations
@@ -51,6 +56,7 @@ from detour_spread import learned_net, spreads
 from prebook_sumo.config.loader import load_config
 from prebook_sumo.model import Position
 from prebook_sumo.network.signal_plans import LOST_TIME, SignalPlans, SignalTimedOracle
+from prebook_sumo.results.kpi import eta_error
 from prebook_sumo.results.run_dir import config_inputs, run_folder
 from prebook_sumo.simulation.loop import CoSimulation
 
@@ -270,6 +276,23 @@ def signal_timed(run: Path, lost_time: float) -> str:
     return "\n".join(lines)
 
 
+def etas(runs: list[Path], planned_from: list[float]) -> str:
+    """Markdown: the ETA error KPI of each run over the stops planned from each time on."""
+    lines = ["| run | planned from [s of day] | stops | median | \\|abs\\| median | \\|abs\\| p90 |"]
+    lines.append("|---|---|---|---|---|---|")
+    for run in runs:
+        stops = pd.read_csv(run / "vehicle_stops.csv")
+        for t0 in planned_from:
+            e = eta_error(stops[stops["plan_time"] >= t0])
+            if not e.stops or e.relative_median is None:
+                continue
+            lines.append(
+                f"| {run.name} | {t0:.0f} | {e.stops} | {e.relative_median:+.1%} | "
+                f"{e.relative_abs_median:.1%} | {e.relative_abs_p90:.1%} |"
+            )
+    return "\n".join(lines)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     sub = ap.add_subparsers(dest="cmd", required=True)
@@ -284,6 +307,9 @@ def main() -> None:
     sg = sub.add_parser("signals")
     sg.add_argument("run", type=Path)
     sg.add_argument("--lost-time", type=float, default=LOST_TIME)
+    et = sub.add_parser("etas")
+    et.add_argument("runs", type=Path, nargs="+")
+    et.add_argument("--planned-from", type=float, nargs="+", default=[0.0])
     a = ap.parse_args()
     if a.cmd == "run":
         record(a.config, a.overrides, a.output)
@@ -291,6 +317,8 @@ def main() -> None:
         print(tails(a.run))
     elif a.cmd == "signals":
         print(signal_timed(a.run, a.lost_time))
+    elif a.cmd == "etas":
+        print(etas(a.runs, a.planned_from))
     else:
         rides = table(a.run)
         rides.to_csv(a.run / "ride_delays.csv", index=False)
