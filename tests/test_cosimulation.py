@@ -74,6 +74,12 @@ def test_session_finds_vehicles_removed_between_and_in_steps(demo_network, tmp_p
         s.step()
         assert s.vanished(fleet) == ["b"] and s.vanished(["c"]) == []
         assert s.api.vehicle.getRoadID("c") == edge
+        # a teleport that began on a vehicle's last edge may remove it in the same step:
+        # the run-out asked for it then is none, not an error, and the vehicle is vanished
+        s.api.vehicle.remove("c")
+        assert s.extend_beyond_route("c") == []
+        s.step()
+        assert s.vanished(["c"]) == ["c"]
 
 
 def test_oracle_route_is_connected(demo_network):

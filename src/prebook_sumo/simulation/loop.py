@@ -230,7 +230,7 @@ class CoSimulation:
         for vid in started:
             # one put back in the same step (the next edge had room) drives on unchanged
             if vid in self.vehicles and vid not in ended:
-                tail = session.extend_beyond_route(vid)
+                tail = session.extend_beyond_route(vid)  # [] if SUMO removed it in this step
                 log.warning("t=%s: SUMO teleports fleet vehicle %s out of a jam (run-out %s)", t, vid, tail)
         for vid in ended:
             veh = self.vehicles.get(vid)

@@ -181,9 +181,18 @@ class SumoSession(SumoProcess):
         edge") with its customers on board. With a run-out (if SUMO takes one) the
         teleport ends on one of its edges instead: the stop is skipped (SUMO says so), and
         the loop sends the vehicle back to it (:meth:`has_stop`). Only vehicles still in
-        a teleport get one, so the driving of every other vehicle stays exactly what it was."""
+        a teleport get one, so the driving of every other vehicle stays exactly what it was.
+
+        A vehicle whose teleport began on its last edge may already be gone when this is
+        called: SUMO removed it in the same step ("teleports beyond arrival edge", seen on
+        a Manhattan day when a vehicle on its stop's edge waited too long for the stop's
+        lane). It gets none (``[]``); the loop then loses it like any vehicle SUMO removed
+        (:meth:`vanished`), its customers ending as ``lost_vehicle``."""
         v = self.api.vehicle
-        route = list(v.getRoute(vid))
+        try:
+            route = list(v.getRoute(vid))
+        except self._api.TraCIException:  # raises only for a vehicle SUMO does not know
+            return []
         here = max(0, int(v.getRouteIndex(vid)))
         refused: set[str] = set()
         for _ in range(RUN_OUT_TRIES):  # SUMO may refuse a turn (e.g. a lane closed to cars)
