@@ -41,19 +41,35 @@ def _busy(sim: CoSimulation) -> Vehicle:
     return (with_pickup or driving)[0]
 
 
-def _run(out: Path, fault: Fault) -> tuple[CoSimulation, dict[str, Any]]:
+def _carrying_and_awaited(sim: CoSimulation) -> Vehicle | None:
+    """A driving vehicle with a customer on board and another one waiting for it, if any."""
+    for v in sorted(sim.vehicles.values(), key=lambda v: v.id):
+        if v.onboard and not v.phase.at_stop and any(s.request_id not in v.onboard for s in v.queue):
+            return v
+    return None
+
+
+def _run(
+    out: Path, fault: Fault, pick: Callable[[CoSimulation], Vehicle | None] = _busy
+) -> tuple[CoSimulation, dict[str, Any]]:
+    """Run the demo with ``fault`` injected on the vehicle ``pick`` names before the first
+    step at or after FAULT_AT at which it names one."""
     sim = CoSimulation(load_config(DEMO_CONFIG, SETTINGS), out, progress=False)
     hit: dict[str, Any] = {}
 
-    def inject() -> None:
-        veh = _busy(sim)
+    def inject(t: float) -> None:
+        if hit or t < FAULT_AT:
+            return
+        veh = pick(sim)
+        if veh is None:
+            return
         route = sim.session.api.vehicle.getRoute(veh.id)
         ahead = list(route[sim.session.api.vehicle.getRouteIndex(veh.id) :])
-        planned = [s.request_id for s in veh.queue if s.request_id not in veh.onboard]
+        planned = list(dict.fromkeys(s.request_id for s in veh.queue if s.request_id not in veh.onboard))
         hit.update(vehicle=veh.id, onboard=list(veh.onboard), planned=planned, ahead=ahead, t=sim.t)
         fault(sim, veh, hit)
 
-    sim.step_hooks.append(faults.at(FAULT_AT, inject))
+    sim.step_hooks.append(inject)
     sim.run()
     sim.finish()
     assert hit, "the fault was never injected"
@@ -170,7 +186,7 @@ def test_a_vehicle_teleported_out_of_a_jam_past_its_stop_still_serves_its_custom
                 break
         else:
             pytest.fail("no busy vehicle two edges before an empty stop edge at the fault time")
-        planned = [s.request_id for s in veh.queue if s.request_id not in veh.onboard]
+        planned = list(dict.fromkeys(s.request_id for s in veh.queue if s.request_id not in veh.onboard))
         hit.update(vehicle=veh.id, customers=[*veh.onboard, *planned], edge=edge)
         hit["blockers"] = faults.block_edge(sim.session, edge, duration=600.0)
 
@@ -188,27 +204,36 @@ def test_a_vehicle_teleported_out_of_a_jam_past_its_stop_still_serves_its_custom
     assert "beyond arrival edge" not in (tmp_path / "sumo.log").read_text()
 
 
-def test_a_vehicle_removed_with_a_customer_on_board_ends_its_customers_as_lost_vehicle(tmp_path: Path):
-    """A busy vehicle removed through libsumo: its customers (on board and planned) end as
-    lost_vehicle, named in requests.csv, request_log.csv, kpis.json, the audit and the report; the run and
-    the rest of the fleet go on, and its km stay in the fleet's total."""
+def test_a_vehicle_removed_with_a_customer_on_board_loses_those_and_replans_the_waiting(tmp_path: Path):
+    """A busy vehicle removed through libsumo: its customers on board end as lost_vehicle,
+    named in requests.csv, request_log.csv, kpis.json, the audit and the report; the ones
+    only planned on it are placed on the rest of the fleet in the next batch (the answer
+    they got is binding) and served there. The run and the rest of the fleet go on, and its
+    km stay in the fleet's total."""
 
     def remove(sim: CoSimulation, veh: Vehicle, hit: dict[str, Any]) -> None:
         faults.remove_vehicle(sim.session, veh.id)
 
-    sim, hit = _run(tmp_path, remove)
+    sim, hit = _run(tmp_path, remove, _carrying_and_awaited)
     req, kpis, report = _nothing_lost(sim, tmp_path)
-    vid, customers = hit["vehicle"], hit["onboard"] + hit["planned"]
+    vid, onboard, waiting = hit["vehicle"], hit["onboard"], hit["planned"]
+    assert waiting, "the removed vehicle had no customer waiting: nothing to place again"
     lost = req[req["status"] == "lost_vehicle"]
-    assert sorted(lost["id"]) == sorted(customers) and set(lost["vehicle"]) == {vid}
-    assert lost.set_index("id").loc[hit["onboard"], "pickup_time"].notna().all()
+    assert sorted(lost["id"]) == sorted(onboard) and set(lost["vehicle"]) == {vid}
+    assert lost.set_index("id").loc[onboard, "pickup_time"].notna().all()
     assert list(kpis["lost_vehicles"]) == [vid] and kpis["lost_vehicles"][vid] > hit["t"]
+    assert kpis["rehomed_customers"] == {"placed": len(waiting), "lost": 0}
+    again = req.set_index("id").loc[waiting]
+    assert again["status"].eq("served").all() and not again["vehicle"].eq(vid).any()
     _lost_customers_are_accounted_for(req, kpis, report)
-    assert kpis["promises"]["lost_vehicle"] == len(hit["onboard"])
+    assert kpis["promises"]["lost_vehicle"] == len(onboard)
     log = pd.read_csv(tmp_path / "request_log.csv")
-    assert sorted(log.loc[log["status"] == "lost_vehicle", "id"]) == sorted(customers)
+    assert sorted(log.loc[log["status"] == "lost_vehicle", "id"]) == sorted(onboard)
+    moved = log[log["id"].isin(waiting) & log["status"].isna()]  # assignments: the lost vehicle, then another
+    for _, g in moved.groupby("id"):
+        assert g["vehicle"].iloc[0] == vid and g["vehicle"].iloc[-1] != vid
     odo = pd.read_csv(tmp_path / "vehicle_odometers.csv").set_index("vehicle")["odometer"]
     assert odo[vid] > 0  # from SUMO's tripinfo: the removed vehicle's km are not dropped
     assert vid not in set(sim.fleet()["vehicle"])
     page = write_run_report(tmp_path)  # the report shows them too
-    assert f"lost with their vehicle {len(customers)}" in page.path.read_text()
+    assert f"lost with their vehicle {len(onboard)}" in page.path.read_text()

@@ -65,6 +65,10 @@ class Dispatch:
         self.repositioned_for: set[RequestId] = set()
         self.planned_offline: set[RequestId] = set()  # answered at the start, not in a batch
         self.reposition_log: list[RepositionRow] = []  # repositionings.csv (for the report)
+        # accepted customers still waiting for a vehicle SUMO removed: offered again to the
+        # operator in the next batch (see :meth:`rehome`)
+        self.orphans: list[RequestId] = []
+        self.rehomed = {"placed": 0, "lost": 0}  # what became of them (kpis.json)
         # the oracle of the ETAs: the network's own times, or timed through the signal plans
         self.eta_oracle: NetworkOracle = network
         if cfg.network.signal_timed_etas:
@@ -94,9 +98,20 @@ class Dispatch:
         plans.update({vid: tuple(s) for vid, s in result.schedules.items()})
         self._apply(t, states, plans)
 
+    def rehome(self, waiting: Iterable[RequestId]) -> None:
+        """Accepted customers not yet picked up whose vehicle SUMO removed: the answer they
+        got is binding, so the next batch offers them to the rest of the fleet on their
+        original promise (an on-demand one as a new request of the online assignment, a
+        pre-booking beyond the revealed part by insertion into the standing plan). One that
+        no vehicle can take in time ends as ``lost_vehicle``."""
+        self.orphans.extend(rid for rid in waiting if rid not in self.orphans)
+
     def answer(self, t: float, new: list[RequestId]) -> None:
-        """One batch: the requests asked since the last one, on every vehicle's state now."""
+        """One batch: the requests asked since the last one, on every vehicle's state now,
+        and the customers of a vehicle SUMO removed since (see :meth:`rehome`)."""
         new = [rid for rid in new if rid not in self.planned_offline]
+        orphans = [rid for rid in self.orphans if self.ledger.status(rid) is RequestStatus.ACCEPTED]
+        self.orphans = []
         states = [self.service.state(v, t) for v in self.vehicles.values()]
         plans = {v.id: tuple(v.queue) for v in self.vehicles.values()}
         for rid in new:
@@ -114,11 +129,17 @@ class Dispatch:
                 self.trips[rid] = trip
                 self.ledger.replace_trip(self.trips[rid])
             self.operator.add_trips([self.trips[rid]])
-        decision = self._timed(lambda: self.operator.batch(t, states, plans, new))
+        offered = new + orphans
+        decision = self._timed(lambda: self.operator.batch(t, states, plans, offered))
         self.count.batches += 1
         if not decision.stats.optimal:  # time limit hit: results may depend on machine load
             self.count.suboptimal_batches += 1
-        self._answered(t, decision.accepted, decision.rejected)
+        again = set(orphans)  # already accepted: placed again, or lost with their vehicle
+        self._answered(t, set(decision.accepted) - again, set(decision.rejected) - again)
+        for rid in sorted(again & set(decision.rejected)):
+            self.ledger.lose_vehicle(rid, t)
+        self.rehomed["placed"] += len(again & set(decision.accepted))
+        self.rehomed["lost"] += len(again & set(decision.rejected))
         self._apply(t, states, decision.plans)
 
     def _answered(self, t: float, accepted: Iterable[RequestId], rejected: Iterable[RequestId]) -> None:

@@ -239,13 +239,20 @@ class CoSimulation:
                 veh.plan_pending, veh.retry_at = True, -1.0
 
     def _lose_vanished(self, t: float) -> None:
-        """Fleet vehicles SUMO removed leave the fleet; their customers end as lost_vehicle."""
+        """Fleet vehicles SUMO removed leave the fleet; the customers on board end as
+        lost_vehicle, the ones still waiting go back to the operator for another vehicle."""
         for vid in self._svc().session.vanished(self.vehicles):
             veh = self.vehicles.pop(vid)  # the fleet the service and the operator see
             self.lost_vehicles[vid] = t
-            hit = self._svc().lose(veh, t)
+            onboard, waiting = self._svc().lose(veh, t)
+            self._plan().rehome(waiting)
             log.warning(
-                "t=%s: SUMO removed fleet vehicle %s; its customers %s end as lost_vehicle", t, vid, hit
+                "t=%s: SUMO removed fleet vehicle %s; customers on board %s end as lost_vehicle, "
+                "waiting ones %s are planned again in the next batch",
+                t,
+                vid,
+                onboard,
+                waiting,
             )
 
     def _batch(self, t: float) -> None:
@@ -273,6 +280,7 @@ class CoSimulation:
             self.background,
             self.session,
             self.operator.dynamic,
+            self.dispatch.rehomed if self.dispatch is not None else None,
         )
         self.close()
         for done in self.after_close:

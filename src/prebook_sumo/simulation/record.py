@@ -194,9 +194,12 @@ def extra_kpis(
     background: BackgroundDemand | None,
     session: SumoSession | None,
     dynamic: DynamicPrebooking | None = None,
+    rehomed: Mapping[str, int] | None = None,
 ) -> dict[str, Any]:
     """The sections of ``kpis.json`` besides the tables: travel-time updates, the demand
-    loaded, pre-bookings made during the run, vehicles SUMO removed, the background demand."""
+    loaded, pre-bookings made during the run, vehicles SUMO removed and what became of
+    their waiting customers (``rehomed``: placed on another vehicle, or lost), the
+    background demand."""
     out = times.kpis() if times is not None else {}
     dem = scenario.cfg.demand
     if scenario.demand is not None and (
@@ -208,6 +211,7 @@ def extra_kpis(
         out["dynamic_prebooking"] = {"made_during_run": made} | dynamic.counts()
     if lost_vehicles:  # vehicle → the time SUMO removed it
         out["lost_vehicles"] = dict(lost_vehicles)
+        out["rehomed_customers"] = dict(rehomed or {"placed": 0, "lost": 0})
     if background is not None:
         out["background_demand"] = background_section(background, *end_state(session))
     return out

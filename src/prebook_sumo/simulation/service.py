@@ -129,17 +129,20 @@ class StopService:
                 self.log_stop(veh)
                 veh.end_service()
 
-    def lose(self, veh: Vehicle, t: float) -> list[RequestId]:
-        """``veh`` vanished from SUMO at ``t``: log the service it was in, and end every
-        customer on board or planned on it as ``lost_vehicle``; those customers."""
+    def lose(self, veh: Vehicle, t: float) -> tuple[list[RequestId], list[RequestId]]:
+        """``veh`` vanished from SUMO at ``t``: log the service it was in and end every
+        customer on board as ``lost_vehicle``. Those customers, and the accepted ones only
+        planned on it, who are still waiting and are left for the operator to place again
+        (see :meth:`~prebook_sumo.simulation.dispatch.Dispatch.rehome`)."""
         if veh.phase is VehiclePhase.SERVING:
             self.log_stop(veh)
         planned = (s.request_id for s in (*veh.serving, *veh.queue))
-        carried = (RequestStatus.ACCEPTED, RequestStatus.ONBOARD)
-        hit = [rid for rid in dict.fromkeys([*veh.onboard, *planned]) if self.ledger.status(rid) in carried]
-        for rid in hit:
+        named = dict.fromkeys([*veh.onboard, *planned])
+        onboard = [rid for rid in named if self.ledger.status(rid) is RequestStatus.ONBOARD]
+        waiting = [rid for rid in named if self.ledger.status(rid) is RequestStatus.ACCEPTED]
+        for rid in onboard:
             self.ledger.lose_vehicle(rid, t)
-        return hit
+        return onboard, waiting
 
     def push(self, veh: Vehicle, start: Position) -> None:
         self.count.push_errors += push_plan(veh, start, self.session, self.network)
