@@ -26,6 +26,7 @@ import csv
 import dataclasses
 import hashlib
 import pickle
+import resource
 import time
 from pathlib import Path
 
@@ -47,6 +48,7 @@ COLUMNS = [
         "rounds_by_operator",
         "wins_by_operator",
         "weights_at_end",
+        "epochs",
     ),
 ]
 
@@ -80,6 +82,12 @@ def _typed(annotation: object, value: str) -> object:
         return float(value)
     return value
 
+
+
+def _children_cpu() -> float:
+    """CPU seconds of the finished child processes (the LNS's group workers)."""
+    ru = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return ru.ru_utime + ru.ru_stime
 
 def main(argv: list[str] | None = None) -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -177,9 +185,9 @@ def main(argv: list[str] | None = None) -> None:
             )
             clock = time.process_time if args.budget_clock == "cpu" else time.perf_counter
             planner = LnsPlanner(config, Replay(starts[first], first), budget_clock=clock)
-            c0 = time.process_time()
+            c0 = time.process_time() + _children_cpu()
             result = planner(trips, vehicles, oracle, params)
-            cpu = time.process_time() - c0
+            cpu = time.process_time() + _children_cpu() - c0  # with operator.lns.workers' processes
             st = planner.last_stats
             write(
                 {
@@ -194,6 +202,7 @@ def main(argv: list[str] | None = None) -> None:
                     "search_s": round(st.search_seconds, 1),
                     "search_cpu_s": round(cpu, 1),
                     "rounds": st.iterations,
+                    "epochs": st.epochs,
                     "improvements": st.improvements,
                     "lns_seed": args.lns_seed,
                     "budget_clock": args.budget_clock,

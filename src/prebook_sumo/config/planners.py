@@ -148,6 +148,22 @@ class LnsConfig:
         "time on a Manhattan day) or python (the reference); both choose the same insertions bit "
         "for bit; compiled needs a SUMO net with a row store (or a small net), else python runs",
     )
+    workers: int = _f(
+        1,
+        "processes searching at once: 1 = one search; w > 1 splits the fleet at random into w "
+        "groups each epoch, searches each group (its vehicles, their requests, a random share of "
+        "the rejected pre-bookings) in its own process and merges them (never worse than the "
+        "epoch's start); time_limit is then the wall time of w cores",
+        **_range(1, 256),
+    )
+    epoch: float = _f(
+        60.0,
+        "workers > 1: budget-clock seconds of the groups' searches between two splits of the fleet",
+        **_range(0, DAY, lo_open=True),
+    )
+    epoch_rounds: int = _f(
+        100_000, "workers > 1: rounds of a group's search per epoch at most", **_range(1, 1e9)
+    )
 
 
 @dataclass(frozen=True)

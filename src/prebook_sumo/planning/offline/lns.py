@@ -41,11 +41,11 @@ from __future__ import annotations
 import math
 import random
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 
 from prebook_sumo.config import LnsConfig
-from prebook_sumo.model import ServiceParams, TripSpec, VehicleState
+from prebook_sumo.model import RequestId, ServiceParams, TripSpec, VehicleId, VehicleState
 from prebook_sumo.network.oracle import NetworkOracle
 from prebook_sumo.planning.interfaces import OfflineResult, PrebookingPlanner
 from prebook_sumo.planning.offline.common import audit, check_inputs
@@ -59,6 +59,7 @@ from prebook_sumo.planning.offline.lns_ops import (
     remove,
     repair_all,
 )
+from prebook_sumo.planning.offline.lns_parallel import parallel_search
 from prebook_sumo.planning.offline.memo import MemoOracle
 from prebook_sumo.planning.schedule import Schedule
 
@@ -82,6 +83,8 @@ class LnsStats:
     tries: dict[str, int] = field(default_factory=dict)  # rounds per destroy operator
     wins: dict[str, int] = field(default_factory=dict)  # new best plans per destroy operator
     weights: dict[str, float] = field(default_factory=dict)  # adaptive weights at the end
+    stalled: bool = False  # stopped by max_stall
+    epochs: int = 0  # operator.lns.workers > 1: epochs of the groups' searches
 
 
 WEIGHT_FLOOR = 0.05
@@ -177,22 +180,43 @@ class LnsPlanner:
             by_id, memo, params, focus_rejected=self.config.focus == "rejected", kernel=self.config.kernel
         )
         best = [p.stops for p in state.plans]
-        best_objective = state.objective
-        self._search(state, ctx, stats, best, best_objective)
+        if min(self.config.workers, len(vehicles)) > 1:  # a group per process, at least a vehicle each
+            final = self._search_in_groups(state, ctx, stats, vehicles, by_id, memo, params)
+        else:
+            self.search_rounds(state, ctx, stats, best, state.objective)
+            final = {v.id: stops for v, stops in zip(vehicles, best, strict=True)}
         stats.search_seconds = time.perf_counter() - t0 - stats.start_seconds
-        final = {v.id: stops for v, stops in zip(vehicles, best, strict=True)}
         return audit(final, by_id, vehicles, oracle, params, time.perf_counter() - t0)
 
-    def _search(
+    def _search_in_groups(
+        self,
+        state: PlanState,
+        ctx: Context,
+        stats: LnsStats,
+        vehicles: Sequence[VehicleState],
+        trips: Mapping[RequestId, TripSpec],
+        memo: NetworkOracle,
+        params: ServiceParams,
+    ) -> dict[VehicleId, Schedule]:
+        """``operator.lns.workers`` > 1: the initial repair (if on) here, then the epochs of
+        :func:`~prebook_sumo.planning.offline.lns_parallel.parallel_search`."""
+        c = self.config
+        if c.initial_repair and c.max_iterations and c.time_limit:
+            state.begin()
+            stats.initial_inserted = repair_all(state, ctx, c.regret_k, c.candidate_vehicles)
+        start = {v.id: p.stops for v, p in zip(vehicles, state.plans, strict=True)}
+        return parallel_search(c, vehicles, start, trips, memo, params, stats, self.budget_clock)
+
+    def search_rounds(
         self,
         state: PlanState,
         ctx: Context,
         stats: LnsStats,
         best: list[Schedule],
         best_objective: float,
-    ) -> None:
-        """Run the rounds (the budget counts from the end of the start plan); ``best`` is
-        updated in place with the best schedules seen."""
+    ) -> float:
+        """Run the rounds (the budget counts from now); ``best`` is updated in place with
+        the best schedules seen; their objective."""
         c = self.config
         rng = random.Random(c.seed)
         names = sorted(DESTROY)
@@ -217,6 +241,7 @@ class LnsPlanner:
             if weights:
                 stats.weights = dict(zip(names, weights.weights, strict=True))
             if c.max_stall and stats.iterations - last_best >= c.max_stall:
+                stats.stalled = True
                 break
             stats.iterations += 1
             k = weights.draw(rng) if weights else names.index(rng.choice(names))
@@ -257,3 +282,4 @@ class LnsPlanner:
                 last_best = stats.iterations
                 stats.improvements += 1
                 stats.wins[name] = stats.wins.get(name, 0) + 1
+        return best_objective

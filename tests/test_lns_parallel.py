@@ -1,0 +1,79 @@
+"""The large-neighbourhood search on several processes (``operator.lns.workers``): the fleet
+split into groups each epoch, searched in forked workers and merged. Feasible, never worse
+than its start, every request served at most once, deterministic for a seed."""
+
+from __future__ import annotations
+
+import random
+from dataclasses import replace
+
+import pytest
+
+from prebook_sumo.planning.offline.insertion import InsertionPlanner
+from prebook_sumo.planning.offline.lns import LnsPlanner
+from prebook_sumo.planning.offline.lns_parallel import split
+from test_lns import SEARCH, STARTS
+from test_offline import ORACLE, check_result, random_instance
+
+from fakes import PARAMS
+
+GROUPS = replace(SEARCH, workers=2, epoch_rounds=25, max_iterations=150)
+
+
+def grouped(start: str = "from_insertion", **changes) -> LnsPlanner:
+    return LnsPlanner(replace(GROUPS, **changes), STARTS[start]())
+
+
+@pytest.mark.parametrize("start", ["from_insertion", "from_fbo"])
+@pytest.mark.parametrize(
+    "variant", [{}, {"workers": 3}, {"initial_repair": True}, {"acceptance": "annealing"}]
+)
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_groups_never_infeasible_never_worse(start, variant, seed):
+    """Every schedule passes evaluate and serves each request once (check_result); the
+    objective and the served count are never worse than the start plan's; the rounds of all
+    groups add up to max_iterations over several epochs."""
+    trips, vehicles = random_instance(seed, n_requests=60, n_vehicles=4, horizon=3600.0)
+    first = STARTS[start]()(trips, vehicles, ORACLE, PARAMS)
+    planner = grouped(start, **variant)
+    result = planner(trips, vehicles, ORACLE, PARAMS)
+    check_result(result, trips, vehicles)
+    assert result.objective <= first.objective + 1e-6
+    assert len(result.accepted) >= len(first.accepted)
+    st = planner.last_stats
+    assert st.iterations == GROUPS.max_iterations and st.epochs >= 2
+    assert sum(st.tries.values()) == st.iterations
+
+
+def test_groups_improve_on_insertion():
+    """On loaded instances the grouped search lowers insertion's objective on every seed and
+    serves more on most (merging the groups' plans must keep what they found)."""
+    more = 0
+    for seed in range(4):
+        trips, vehicles = random_instance(seed, n_requests=60, n_vehicles=4, horizon=3600.0)
+        first = InsertionPlanner()(trips, vehicles, ORACLE, PARAMS)
+        result = grouped()(trips, vehicles, ORACLE, PARAMS)
+        assert result.objective < first.objective - 0.1
+        more += len(result.accepted) > len(first.accepted)
+    assert more == 4
+
+
+def test_groups_are_deterministic_for_a_seed():
+    """Epochs that end on rounds give the same plan for the same seed, another for another."""
+    trips, vehicles = random_instance(5, n_requests=60, n_vehicles=4, horizon=3600.0)
+    a = grouped(seed=11)(trips, vehicles, ORACLE, PARAMS)
+    b = grouped(seed=11)(trips, vehicles, ORACLE, PARAMS)
+    assert a.schedules == b.schedules and a.objective == b.objective
+
+
+def test_split_deals_every_vehicle_and_rejected_request_once():
+    """Groups of equal size (±1) that cover the fleet, in its order; each rejected request in
+    exactly one group; another draw, another split."""
+    vehicles = [f"v{k:02d}" for k in range(11)]
+    rejected = [f"r{k}" for k in range(30)]
+    groups, share = split(random.Random(4), vehicles, rejected, 3)
+    assert sorted(v for g in groups for v in g) == vehicles
+    assert sorted(len(g) for g in groups) == [3, 4, 4]
+    assert all(g == sorted(g) for g in groups)
+    assert sorted(r for s in share for r in s) == sorted(rejected)
+    assert split(random.Random(5), vehicles, rejected, 3) != (groups, share)
