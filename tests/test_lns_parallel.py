@@ -9,9 +9,10 @@ from dataclasses import replace
 
 import pytest
 
-from prebook_sumo.planning.offline.insertion import InsertionPlanner
+from prebook_sumo.planning.offline.insertion import InsertionPlanner, VehiclePlan
 from prebook_sumo.planning.offline.lns import LnsPlanner
-from prebook_sumo.planning.offline.lns_parallel import split
+from prebook_sumo.planning.offline.lns_ops import Context, PlanState
+from prebook_sumo.planning.offline.lns_parallel import nearest_vehicle, split
 from test_lns import SEARCH, STARTS
 from test_offline import ORACLE, check_result, random_instance
 
@@ -66,14 +67,30 @@ def test_groups_are_deterministic_for_a_seed():
     assert a.schedules == b.schedules and a.objective == b.objective
 
 
-def test_split_deals_every_vehicle_and_rejected_request_once():
+def test_split_deals_every_vehicle_once_and_each_rejected_request_to_its_vehicle():
     """Groups of equal size (±1) that cover the fleet, in its order; each rejected request in
-    exactly one group; another draw, another split."""
+    the group of the vehicle it maps to; another draw, another split."""
     vehicles = [f"v{k:02d}" for k in range(11)]
-    rejected = [f"r{k}" for k in range(30)]
+    rejected = {f"r{k}": vehicles[(7 * k) % 11] for k in range(30)}
     groups, share = split(random.Random(4), vehicles, rejected, 3)
     assert sorted(v for g in groups for v in g) == vehicles
     assert sorted(len(g) for g in groups) == [3, 4, 4]
     assert all(g == sorted(g) for g in groups)
     assert sorted(r for s in share for r in s) == sorted(rejected)
+    assert all(rejected[r] in g for g, s in zip(groups, share, strict=True) for r in s)
     assert split(random.Random(5), vehicles, rejected, 3) != (groups, share)
+
+
+def test_nearest_vehicle_is_the_one_the_repair_tries_first():
+    """A rejected request maps to the vehicle whose expected position at its earliest
+    pick-up is closest to its origin: the first of the repair's candidates."""
+    trips, vehicles = random_instance(1, n_requests=60, n_vehicles=4, horizon=3600.0)
+    result = InsertionPlanner()(trips, vehicles, ORACLE, PARAMS)
+    by_id = {t.id: t for t in trips}
+    plans = [VehiclePlan.build(v, result.schedules[v.id], by_id, ORACLE, PARAMS) for v in vehicles]
+    rejected = sorted(result.rejected)
+    assert rejected
+    state = PlanState.build(plans)
+    ctx = Context.build(by_id, ORACLE, PARAMS)
+    got = nearest_vehicle(plans, rejected, by_id, ORACLE)
+    assert got == {r: vehicles[state.nearest(by_id[r], ctx, 1)[0]].id for r in rejected}

@@ -11,7 +11,9 @@ write, and nothing big is pickled).
 ``operator.lns.workers`` = w > 1 searches in *epochs* (:func:`parallel_search`):
 
 1. the vehicles are split at random (seeded) into w groups of equal size (±1), and every
-   rejected pre-booking is given to one group at random;
+   rejected pre-booking goes to the group of its nearest vehicle (by expected position at
+   its earliest pick-up: on a Manhattan day at 75 %, a random share reached +4.88 % over FBO
+   where the same budget on one core reached +4.50 %);
 2. each group runs the one-core search (:meth:`~prebook_sumo.planning.offline.lns.
    LnsPlanner.search_rounds`: the same rounds, operators and acceptance) on its vehicles,
    the requests they serve and its rejected pre-bookings, for ``epoch`` seconds of the
@@ -141,18 +143,41 @@ def _no_start(
 
 
 def split(
-    rng: random.Random, vehicles: Sequence[VehicleId], rejected: Sequence[RequestId], workers: int
+    rng: random.Random,
+    vehicles: Sequence[VehicleId],
+    rejected: Mapping[RequestId, VehicleId],
+    workers: int,
 ) -> tuple[list[list[VehicleId]], list[list[RequestId]]]:
     """The vehicles dealt at random into ``workers`` groups of equal size (±1, in the
-    vehicles' order within a group), and each rejected request to one group at random."""
+    vehicles' order within a group), and each rejected request (in the mapping's order) to
+    the group of the vehicle it maps to, its nearest (see :func:`nearest_vehicle`): there it
+    can be inserted where it is cheapest."""
     shuffled = list(vehicles)
     rng.shuffle(shuffled)
     rank = {v: k for k, v in enumerate(vehicles)}
     groups = [sorted(shuffled[g::workers], key=rank.__getitem__) for g in range(workers)]
+    group_of = {v: g for g, members in enumerate(groups) for v in members}
     share: list[list[RequestId]] = [[] for _ in range(workers)]
-    for r in rejected:
-        share[rng.randrange(workers)].append(r)
+    for r, v in rejected.items():
+        share[group_of[v]].append(r)
     return groups, share
+
+
+def nearest_vehicle(
+    plans: Sequence[VehiclePlan],
+    rejected: Sequence[RequestId],
+    trips: Mapping[RequestId, TripSpec],
+    oracle: NetworkOracle,
+) -> dict[RequestId, VehicleId]:
+    """Each rejected request's nearest vehicle by expected position at its earliest pick-up
+    (the rule the repair's candidates follow), ties by the plans' order."""
+    out: dict[RequestId, VehicleId] = {}
+    for r in rejected:
+        trip = trips[r]
+        origin, t_e = trip.request.origin, trip.earliest_pickup
+        times = [oracle.travel_time(p.expected_position(t_e), origin, t_e) for p in plans]
+        out[r] = plans[min(range(len(plans)), key=times.__getitem__)].vehicle.id
+    return out
 
 
 def parallel_search(
@@ -182,7 +207,8 @@ def parallel_search(
             while budget > 0 and rounds_left > 0:
                 served = {s.request_id for stops in plan.values() for s in stops}
                 rejected = [r for r in sorted(trips) if r not in served]
-                groups, share = split(rng, order, rejected, w)
+                plans = [VehiclePlan.build(v, plan[v.id], trips, oracle, params) for v in vehicles]
+                groups, share = split(rng, order, nearest_vehicle(plans, rejected, trips, oracle), w)
                 limit = min(config.epoch, budget)
                 per_group = min(config.epoch_rounds, -(-rounds_left // w))
                 tasks = [
