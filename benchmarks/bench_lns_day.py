@@ -49,6 +49,7 @@ COLUMNS = [
         "wins_by_operator",
         "weights_at_end",
         "epochs",
+        "span_s",
     ),
 ]
 
@@ -83,11 +84,11 @@ def _typed(annotation: object, value: str) -> object:
     return value
 
 
-
 def _children_cpu() -> float:
     """CPU seconds of the finished child processes (the LNS's group workers)."""
     ru = resource.getrusage(resource.RUSAGE_CHILDREN)
     return ru.ru_utime + ru.ru_stime
+
 
 def main(argv: list[str] | None = None) -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -203,6 +204,9 @@ def main(argv: list[str] | None = None) -> None:
                     "search_cpu_s": round(cpu, 1),
                     "rounds": st.iterations,
                     "epochs": st.epochs,
+                    # the search's critical path on the budget clock: with --budget-clock cpu,
+                    # its time on idle cores (start_s + span_s: the planning there)
+                    "span_s": round(st.span, 1),
                     "improvements": st.improvements,
                     "lns_seed": args.lns_seed,
                     "budget_clock": args.budget_clock,

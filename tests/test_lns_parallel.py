@@ -94,3 +94,30 @@ def test_nearest_vehicle_is_the_one_the_repair_tries_first():
     ctx = Context.build(by_id, ORACLE, PARAMS)
     got = nearest_vehicle(plans, rejected, by_id, ORACLE)
     assert got == {r: vehicles[state.nearest(by_id[r], ctx, 1)[0]].id for r in rejected}
+
+
+class Ticks:
+    """A budget clock that advances 0.01 s per call, in each process on its own: a search's
+    time is then a count of its calls, the same on any machine."""
+
+    def __init__(self) -> None:
+        self.n = 0
+
+    def __call__(self) -> float:
+        self.n += 1
+        return self.n * 0.01
+
+
+def test_groups_spend_the_budget_on_their_critical_path():
+    """On a budget clock the epochs end when the critical path (this process's part plus the
+    slowest group's task per epoch) has used time_limit, not after time_limit per group, nor
+    never: a clock that counts calls makes this exact."""
+    trips, vehicles = random_instance(2, n_requests=60, n_vehicles=4, horizon=3600.0)
+    config = replace(GROUPS, time_limit=3.0, epoch=1.0, max_iterations=10**9, epoch_rounds=10**6, max_stall=0)
+    planner = LnsPlanner(config, STARTS["from_insertion"](), budget_clock=Ticks())
+    result = planner(trips, vehicles, ORACLE, PARAMS)
+    check_result(result, trips, vehicles)
+    st = planner.last_stats
+    assert st.epochs == 3 and 2.9 <= st.epoch_span <= 3.0 + 0.1 and st.span < 3.2
+    assert st.epoch_elapsed < 0.5 < st.epoch_span  # the workers' ticks are not this process's
+    assert 400 <= st.iterations <= 700  # ~1.5 s of rounds per group of two vehicles' plans

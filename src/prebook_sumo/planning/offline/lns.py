@@ -85,6 +85,12 @@ class LnsStats:
     weights: dict[str, float] = field(default_factory=dict)  # adaptive weights at the end
     stalled: bool = False  # stopped by max_stall
     epochs: int = 0  # operator.lns.workers > 1: epochs of the groups' searches
+    # the search's critical path in budget-clock seconds (after the start plan, the final
+    # audit included): what it takes on idle cores; with workers > 1 on a CPU clock each
+    # epoch counts this process's part plus its slowest group (epoch_span of epoch_elapsed)
+    span: float = 0.0
+    epoch_elapsed: float = 0.0
+    epoch_span: float = 0.0
 
 
 WEIGHT_FLOOR = 0.05
@@ -173,6 +179,7 @@ class LnsPlanner:
         first = self.start(trips, vehicles, oracle, params)
         stats = LnsStats(len(first.accepted), first.objective, time.perf_counter() - t0)
         self.last_stats = stats
+        c0 = self.budget_clock()
         memo = MemoOracle(oracle)  # the search's legs; the final audit uses ``oracle``
         plans = [VehiclePlan.build(v, first.schedules[v.id], by_id, memo, params) for v in vehicles]
         state = PlanState.build(plans)
@@ -186,7 +193,9 @@ class LnsPlanner:
             self.search_rounds(state, ctx, stats, best, state.objective)
             final = {v.id: stops for v, stops in zip(vehicles, best, strict=True)}
         stats.search_seconds = time.perf_counter() - t0 - stats.start_seconds
-        return audit(final, by_id, vehicles, oracle, params, time.perf_counter() - t0)
+        result = audit(final, by_id, vehicles, oracle, params, time.perf_counter() - t0)
+        stats.span = self.budget_clock() - c0 - stats.epoch_elapsed + stats.epoch_span
+        return result
 
     def _search_in_groups(
         self,

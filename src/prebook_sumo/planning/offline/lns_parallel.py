@@ -86,6 +86,7 @@ class GroupResult:
     stalled: bool
     tries: Mapping[str, int]
     wins: Mapping[str, int]
+    seconds: float  # budget-clock seconds of the whole task, setup included
 
 
 # The shared inputs of the worker processes of one parallel search: set in the parent just
@@ -102,6 +103,7 @@ def run_group(task: GroupTask) -> GroupResult:
     if shared is None:
         raise RuntimeError("run_group outside a parallel search: its shared inputs are not set")
     c = shared.config
+    t0 = shared.budget_clock()
     mine: set[RequestId] = set(task.rejected)
     for stops in task.schedules:
         mine.update(s.request_id for s in stops if s.kind is StopKind.PICKUP)
@@ -133,6 +135,7 @@ def run_group(task: GroupTask) -> GroupResult:
         stats.stalled,
         dict(stats.tries),
         dict(stats.wins),
+        shared.budget_clock() - t0,
     )
 
 
@@ -203,13 +206,14 @@ def parallel_search(
     try:
         context = multiprocessing.get_context("fork")
         with ProcessPoolExecutor(max_workers=w, mp_context=context) as pool:
-            epoch = 0
-            while budget > 0 and rounds_left > 0:
+            epoch, overhead = 0, 0.0  # overhead: the last epoch's span beyond its limit
+            while rounds_left > 0 and budget - overhead > 0:
+                a = budget_clock()
                 served = {s.request_id for stops in plan.values() for s in stops}
                 rejected = [r for r in sorted(trips) if r not in served]
                 plans = [VehiclePlan.build(v, plan[v.id], trips, oracle, params) for v in vehicles]
                 groups, share = split(rng, order, nearest_vehicle(plans, rejected, trips, oracle), w)
-                limit = min(config.epoch, budget)
+                limit = min(config.epoch, budget - overhead)
                 per_group = min(config.epoch_rounds, -(-rounds_left // w))
                 tasks = [
                     GroupTask(
@@ -222,11 +226,20 @@ def parallel_search(
                     )
                     for g, group in enumerate(groups)
                 ]
+                b = budget_clock()
                 results = list(pool.map(run_group, tasks))
+                c = budget_clock()
                 for group, res in zip(groups, results, strict=True):
                     plan.update(zip(group, res.schedules, strict=True))
                     _add(stats, res)
-                budget -= limit
+                d = budget_clock()
+                # the epoch's critical path: its wall time, or on a CPU clock (which does not
+                # see the workers) this process's part plus the slowest group's task
+                span = max(d - a, (b - a) + (d - c) + max(res.seconds for res in results))
+                stats.epoch_elapsed += d - a
+                stats.epoch_span += span
+                budget -= span
+                overhead = max(0.0, span - limit)
                 rounds_left -= sum(res.iterations for res in results)
                 epoch += 1
                 if all(res.stalled for res in results):
