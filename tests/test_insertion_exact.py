@@ -213,6 +213,8 @@ def test_replaced_plan_is_the_built_plan(oracle, seed):
             changes.append((tuple(s for s in plan.stops if s.request_id != gone), k))
         for stops, keep in changes:
             ref = VehiclePlan.build_if_feasible(plan.vehicle, stops, trips, net, PARAMS)
+            # the states are made on first access: rebuild from plans made up to anywhere
+            plan.states[rng.randint(0, len(plan.stops))]
             got = plan.replaced(stops, keep, trips, net, PARAMS)
             assert (got is None) == (ref is None)
             if ref is not None:
@@ -222,7 +224,12 @@ def test_replaced_plan_is_the_built_plan(oracle, seed):
                     ref.arrivals,
                     ref.starts,
                 )
-                assert (got.states, got.loads) == (ref.states, ref.loads)
+                assert (list(got.states), got.states.times, got.loads) == (
+                    list(ref.states),
+                    ref.states.times,
+                    ref.loads,
+                )
+                assert got.states[-1] == ref.states[len(stops)] and got.states[::2] == ref.states[::2]
                 assert got.sums(trips, net) == ref.sums(trips, net)
                 built += 1
     assert built

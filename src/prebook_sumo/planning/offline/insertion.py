@@ -39,6 +39,7 @@ import heapq
 import time
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
+from typing import overload
 
 from prebook_sumo.config import InsertionConfig
 from prebook_sumo.model import (
@@ -86,6 +87,64 @@ class PlanSums:
     abs_lateness: float = 0.0
 
 
+class PlanStates(Sequence[VehicleState]):
+    """The vehicle's state after each prefix of a plan's stops (``states[k]``: after the
+    first ``k``), made on first access and kept. Why lazy: the searches rebuild a changed
+    plan from its change on and then read the state at one or two places of it; making
+    every state of every rebuilt plan (a frozen object with its passengers on board) was a
+    tenth of a search round. ``times[k]`` is ``states[k].time`` without making the state.
+    A state equals the one made eagerly: the passengers on board in boarding order, each
+    with the service start of their pick-up."""
+
+    __slots__ = ("_built", "_starts", "_stops", "times")
+
+    def __init__(
+        self, built: list[VehicleState], stops: Schedule, times: list[float], starts: list[float]
+    ) -> None:
+        # built: the states made so far, a prefix (at least the start); times: every
+        # state's time (len(stops) + 1); starts: each stop's service start
+        self._built, self._stops, self.times, self._starts = built, stops, times, starts
+
+    def __len__(self) -> int:
+        return len(self.times)
+
+    @overload
+    def __getitem__(self, k: int) -> VehicleState: ...
+
+    @overload
+    def __getitem__(self, k: slice) -> list[VehicleState]: ...
+
+    def __getitem__(self, k: int | slice) -> VehicleState | list[VehicleState]:
+        if isinstance(k, slice):
+            return [self[m] for m in range(*k.indices(len(self.times)))]
+        if k < 0:
+            k += len(self.times)
+        if not 0 <= k < len(self.times):
+            raise IndexError(k)
+        built = self._built
+        if k >= len(built):
+            self._make(k)
+        return built[k]
+
+    def prefix(self, keep: int) -> list[VehicleState]:
+        """The states made so far among the first ``keep + 1`` (a new list), for a plan
+        that shares this one's first ``keep`` stops."""
+        return self._built[: keep + 1]
+
+    def _make(self, k: int) -> None:
+        built, stops, times, starts = self._built, self._stops, self.times, self._starts
+        last = built[-1]
+        onboard = {ob.request_id: ob for ob in last.onboard}
+        vid, end = last.id, last.end_constraint
+        for m in range(len(built) - 1, k):
+            stop = stops[m]
+            if stop.kind is StopKind.PICKUP:
+                onboard[stop.request_id] = Onboard(stop.request_id, starts[m])
+            else:
+                del onboard[stop.request_id]
+            built.append(VehicleState(vid, stop.position, times[m + 1], tuple(onboard.values()), end))
+
+
 @dataclass
 class VehiclePlan:
     """A vehicle's current schedule with the state after each prefix (a cache)."""
@@ -94,7 +153,7 @@ class VehiclePlan:
     stops: Schedule
     objective: float
     arrivals: list[float]
-    states: list[VehicleState]  # states[k]: the vehicle after its first k stops
+    states: PlanStates  # states[k]: the vehicle after its first k stops
     loads: list[int]  # loads[k]: passengers on board after the first k stops
     _suffix_objective: dict[int, float] = field(default_factory=dict)
     starts: list[float] = field(default_factory=list)  # service start of each stop
@@ -132,30 +191,21 @@ class VehiclePlan:
         ev = evaluate(vehicle, stops, trips, oracle, params, with_timings=True)
         if not ev.feasible:
             return None
-        states, loads = cls._walk(vehicle, vehicle, stops, ev)
         arrivals = [t.arrival for t in ev.timings]
         starts = [t.service_start for t in ev.timings]
+        times = [vehicle.time, *(t.departure for t in ev.timings)]
+        states = PlanStates([vehicle], stops, times, starts)
+        loads = cls._loads(len(vehicle.onboard), stops)
         return cls(vehicle, stops, ev.objective, arrivals, states, loads, starts=starts)
 
     @staticmethod
-    def _walk(
-        vehicle: VehicleState, start: VehicleState, stops: Schedule, ev: Evaluation
-    ) -> tuple[list[VehicleState], list[int]]:
-        """The states and loads from ``start`` on, after each of ``stops`` (``ev``: their
-        evaluation from ``start``, with timings). A passenger's :class:`Onboard` is made
-        once, at the pick-up, and shared by the states while on board (they are frozen)."""
-        onboard = {ob.request_id: ob for ob in start.onboard}
-        states = [start]
-        loads = [len(onboard)]
-        vid, end = vehicle.id, vehicle.end_constraint
-        for stop, timing in zip(stops, ev.timings, strict=True):
-            if stop.kind is StopKind.PICKUP:
-                onboard[stop.request_id] = Onboard(stop.request_id, timing.service_start)
-            else:
-                del onboard[stop.request_id]
-            states.append(VehicleState(vid, stop.position, timing.departure, tuple(onboard.values()), end))
-            loads.append(len(onboard))
-        return states, loads
+    def _loads(load: int, stops: Schedule) -> list[int]:
+        """The loads from ``load`` on, after each of ``stops``."""
+        loads = [load]
+        for stop in stops:
+            load += 1 if stop.kind is StopKind.PICKUP else -1
+            loads.append(load)
+        return loads
 
     def evaluate_from(
         self,
@@ -199,15 +249,17 @@ class VehiclePlan:
         ev = self.evaluate_from(keep, stops[keep:], trips, oracle, params, with_timings=True)
         if not ev.feasible:
             return None
-        states, loads = self._walk(self.vehicle, self.states[keep], stops[keep:], ev)
+        old = self.states
+        starts = self.starts[:keep] + [t.service_start for t in ev.timings]
+        times = old.times[: keep + 1] + [t.departure for t in ev.timings]
         return VehiclePlan(
             self.vehicle,
             stops,
             ev.objective,
             self.arrivals[:keep] + [t.arrival for t in ev.timings],
-            self.states[:keep] + states,
-            self.loads[:keep] + loads,
-            starts=self.starts[:keep] + [t.service_start for t in ev.timings],
+            PlanStates(old.prefix(keep), stops, times, starts),
+            self.loads[:keep] + self._loads(self.loads[keep], stops[keep:]),
+            starts=starts,
         )
 
     def inserted(

@@ -234,7 +234,7 @@ class PlanArrays:
         i[_KIND, n] = -1
         i[_SLOT, :n] = slots
         i[_LOAD] = plan.loads
-        f[_ST_TIME] = [s.time for s in plan.states]
+        f[_ST_TIME] = plan.states.times
         f[_START, :n] = starts
         f[_ARRIVAL, :n] = plan.arrivals
         f[_ARRIVAL, n] = math.inf
