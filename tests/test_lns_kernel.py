@@ -17,7 +17,13 @@ from prebook_sumo.planning.offline import local_kernel
 from prebook_sumo.planning.offline.insertion import InsertionPlanner, VehiclePlan
 from prebook_sumo.planning.offline.lns import LnsPlanner
 from prebook_sumo.planning.offline.local_insert import candidates, local_best_insertion
-from prebook_sumo.planning.offline.local_kernel import NetLegs, compiled_best_insertion, compiled_choice
+from prebook_sumo.planning.offline.local_kernel import (
+    FleetPositions,
+    NetLegs,
+    PlanArrays,
+    compiled_best_insertion,
+    compiled_choice,
+)
 from prebook_sumo.planning.offline.memo import MemoOracle
 from prebook_sumo.planning.schedule import make_trip
 
@@ -139,6 +145,33 @@ def test_compiled_choice_is_the_python_choice(net, seed):
                 found += 1
             checked += 1
     assert checked and found  # feasible insertions were exercised
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_the_fleet_stores_choices_are_each_plans_choice(net, seed):
+    """best_of over the fleet's padded rows gives, per vehicle asked, compiled_choice's
+    answer for the plan last set on it, to the bit, also after a row was overwritten by
+    a shorter or a longer plan and for vehicles asked in any order or twice."""
+    plans, trips, others, memo = _plans(net, 80 + seed)
+    legs = NetLegs.of(memo)
+    rng = random.Random(seed)
+    fleet = FleetPositions(4)
+    current = {}
+    for _ in range(3):
+        for v in range(4):
+            plan = rng.choice(plans)
+            fleet.set(v, PlanArrays.of(plan, trips, memo, legs))
+            current[v] = plan
+        asked = [rng.randrange(4) for _ in range(6)]
+        found = 0
+        for trip in others:
+            got = fleet.best_of(trip, asked, legs, TIGHT)
+            ref = [compiled_choice(current[v], trip, trips, memo, TIGHT, legs) for v in asked]
+            assert [None if g is None else (g[0].hex(), *g[1:]) for g in got] == [
+                None if r is None else (r[0].hex(), *r[1:]) for r in ref
+            ]
+            found += sum(g is not None for g in got)
+        assert found
 
 
 @pytest.mark.parametrize("seed", range(4))

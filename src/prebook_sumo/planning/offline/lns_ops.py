@@ -177,18 +177,46 @@ class PlanState:
         self.plans[i] = plan
         self._changed.append(i)
 
+    def _memo(self, i: int) -> dict[RequestId, Option | None]:
+        """The insertions tried into vehicle ``i``'s current plan."""
+        plan = self.plans[i]
+        recent = self._insertions.setdefault(i, [])
+        for p, m in recent:
+            if p is plan:
+                return m
+        memo: dict[RequestId, Option | None] = {}
+        recent[:] = [(plan, memo), *recent[:1]]
+        return memo
+
     def best_insertion(self, i: int, trip: TripSpec, ctx: Context) -> Option | None:
         """:func:`local_choice` of ``trip`` into vehicle ``i``'s current plan, memoised per
         plan object (plans are never changed in place, only replaced)."""
-        plan = self.plans[i]
-        recent = self._insertions.setdefault(i, [])
-        memo = next((m for p, m in recent if p is plan), None)
-        if memo is None:
-            memo = {}
-            recent[:] = [(plan, memo), *recent[:1]]
+        memo = self._memo(i)
         if trip.id not in memo:
-            memo[trip.id] = local_choice(plan, trip, ctx)
+            memo[trip.id] = local_choice(self.plans[i], trip, ctx)
         return memo[trip.id]
+
+    def best_insertions(self, vehicles: Sequence[int], trip: TripSpec, ctx: Context) -> dict[int, Option]:
+        """The feasible ones of :meth:`best_insertion` of ``trip`` into each of ``vehicles``
+        (in their order), with the compiled check the ones not memoised in one call
+        (:meth:`~prebook_sumo.planning.offline.local_kernel.FleetPositions.best_of`)."""
+        rid = trip.id
+        memos = [self._memo(i) for i in vehicles]
+        if ctx.legs is not None:
+            todo = [k for k, m in enumerate(memos) if rid not in m]
+            if todo:
+                fleet = self._synced_fleet(ctx, ctx.legs)
+                found = fleet.best_of(trip, [vehicles[k] for k in todo], ctx.legs, ctx.params)
+                for k, got in zip(todo, found, strict=True):
+                    memos[k][rid] = None if got is None else Option(*got)
+        out: dict[int, Option] = {}
+        for i, memo in zip(vehicles, memos, strict=True):
+            if rid not in memo:
+                memo[rid] = local_choice(self.plans[i], trip, ctx)
+            option = memo[rid]
+            if option is not None:
+                out[i] = option
+        return out
 
     def nearest(self, trip: TripSpec, ctx: Context, n: int) -> list[int]:
         """The ``n`` vehicles closest to ``trip``'s origin by expected position at its
@@ -210,6 +238,11 @@ class PlanState:
     def _nearest_compiled(self, trip: TripSpec, ctx: Context, n: int, legs: NetLegs) -> list[int]:
         """:meth:`nearest` with the times of the whole fleet from one compiled call (the same
         times: see :class:`FleetPositions`); a stable sort keeps the ties by index."""
+        times = self._synced_fleet(ctx, legs).times_to(trip, legs)
+        return [int(i) for i in np.argsort(times, kind="stable")[:n]]
+
+    def _synced_fleet(self, ctx: Context, legs: NetLegs) -> FleetPositions:
+        """The compiled store of every vehicle's current plan."""
         if self._fleet is None:
             self._fleet = FleetPositions(len(self.plans))
             todo: Iterable[int] = range(len(self.plans))
@@ -218,8 +251,7 @@ class PlanState:
         for i in todo:
             self._fleet.set(i, PlanArrays.of(self.plans[i], ctx.trips, ctx.oracle, legs))
         self._fleet_seen = len(self._changed)
-        times = self._fleet.times_to(trip, legs)
-        return [int(i) for i in np.argsort(times, kind="stable")[:n]]
+        return self._fleet
 
     def rejected(self, ctx: Context) -> list[int]:
         """The ranks of the requests no vehicle serves now, ascending: ``[ctx.rank[r] for r
@@ -457,11 +489,7 @@ def regret_insert(state: PlanState, ctx: Context, pool: Sequence[RequestId], k: 
     options: dict[RequestId, dict[int, Option]] = {}
     for r in pool:
         cands[r] = nearest_vehicles(state, ctx, ctx.trips[r], n_vehicles)
-        options[r] = {}
-        for i in cands[r]:
-            ins = state.best_insertion(i, ctx.trips[r], ctx)
-            if ins is not None:
-                options[r][i] = ins
+        options[r] = state.best_insertions(cands[r], ctx.trips[r], ctx)
     inserted = 0
     while options:
         best_key: tuple[float, float, int] | None = None

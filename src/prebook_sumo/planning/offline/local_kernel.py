@@ -269,6 +269,15 @@ class FleetPositions:
         self.offsets = np.zeros((n_vehicles, 1))
         self.version = np.zeros(n_vehicles, dtype=np.int64)
         self._times: dict[RequestId, tuple[np.ndarray, np.ndarray]] = {}  # (versions, times)
+        # every vehicle's PlanArrays in padded rows (for best_of): f, i to n_stops + 1
+        # columns, slot_f, slot_i to n_slots columns
+        self.plan_f = np.zeros((n_vehicles, 9, 1))
+        self.plan_i = np.zeros((n_vehicles, 5, 1), dtype=np.int64)
+        self.slot_f = np.zeros((n_vehicles, 4, 1))
+        self.slot_i = np.zeros((n_vehicles, 2, 1), dtype=np.int64)
+        self.ends = np.zeros((n_vehicles, 4))
+        self.n_stops = np.zeros(n_vehicles, dtype=np.int64)
+        self.n_slots = np.zeros(n_vehicles, dtype=np.int64)
 
     def set(self, v: int, arrays: PlanArrays) -> None:
         """Vehicle ``v`` follows the plan of ``arrays`` from now on."""
@@ -278,11 +287,42 @@ class FleetPositions:
             self.arrivals = np.pad(self.arrivals, ((0, 0), (0, grow)), constant_values=math.inf)
             self.edges = np.pad(self.edges, ((0, 0), (0, grow)))
             self.offsets = np.pad(self.offsets, ((0, 0), (0, grow)))
+            self.plan_f = np.pad(self.plan_f, ((0, 0), (0, 0), (0, grow)))
+            self.plan_i = np.pad(self.plan_i, ((0, 0), (0, 0), (0, grow)))
+        slots = arrays.slot_f.shape[1]
+        if slots > self.slot_f.shape[2]:
+            grow = max(slots, 2 * self.slot_f.shape[2]) - self.slot_f.shape[2]
+            self.slot_f = np.pad(self.slot_f, ((0, 0), (0, 0), (0, grow)))
+            self.slot_i = np.pad(self.slot_i, ((0, 0), (0, 0), (0, grow)))
         self.arrivals[v, :width] = arrays.f[_ARRIVAL]
         self.arrivals[v, width:] = math.inf
         self.edges[v, :width] = arrays.i[_ST_E]
         self.offsets[v, :width] = arrays.f[_ST_X]
+        self.plan_f[v, :, :width] = arrays.f
+        self.plan_i[v, :, :width] = arrays.i
+        self.slot_f[v, :, :slots] = arrays.slot_f
+        self.slot_i[v, :, :slots] = arrays.slot_i
+        self.ends[v] = arrays.end
+        self.n_stops[v], self.n_slots[v] = width - 1, slots
         self.version[v] += 1
+
+    def best_of(
+        self, trip: TripSpec, vehicles: Sequence[int], legs: NetLegs, params: ServiceParams
+    ) -> list[tuple[float, int, int] | None]:
+        """:func:`compiled_choice` of ``trip`` into each of ``vehicles``' plans as last
+        :meth:`set`, in one compiled call: a round asks for ~900 choices, and the call
+        into the kernel and its Python wrapper took as long as the check itself."""
+        qf, qi = legs.trip(trip)
+        vs = np.asarray(vehicles, dtype=np.int64)
+        cost, ii, jj = np.empty(len(vs)), np.empty(len(vs), dtype=np.int64), np.empty(len(vs), dtype=np.int64)
+        _best_of(
+            self.plan_f, self.plan_i, self.slot_f, self.slot_i, self.ends, self.n_stops, self.n_slots,
+            vs, qf, qi, *legs.arrays, legs.factors, legs.params(params), params.capacity - 1, cost, ii, jj,
+        )  # fmt: skip
+        return [
+            None if a < 0 else (c, a, b)
+            for c, a, b in zip(cost.tolist(), ii.tolist(), jj.tolist(), strict=True)
+        ]
 
     def times_to(self, trip: TripSpec, legs: NetLegs) -> np.ndarray:
         """``[travel_time(plan.expected_position(t_e), origin, t_e) for plan in plans]``
@@ -627,6 +667,42 @@ def _pair_distances(
         b = _leg(t_rows, d_rows, ed, arc_ptr, arc_to, arc_td, e[seed, 1], x[seed, 1], e[k, 1], x[k, 1])[1]
         out[m] = a + b
     return out
+
+
+@njit(cache=True)
+def _best_of(
+    plan_f: np.ndarray,
+    plan_i: np.ndarray,
+    slot_f: np.ndarray,
+    slot_i: np.ndarray,
+    ends: np.ndarray,
+    n_stops: np.ndarray,
+    n_slots: np.ndarray,
+    vehicles: np.ndarray,
+    qf: np.ndarray,
+    qi: np.ndarray,
+    t_rows: np.ndarray,
+    d_rows: np.ndarray,
+    ed: np.ndarray,
+    arc_ptr: np.ndarray,
+    arc_to: np.ndarray,
+    arc_td: np.ndarray,
+    fac: np.ndarray,
+    par: np.ndarray,
+    cap_between: int,
+    cost: np.ndarray,
+    ii: np.ndarray,
+    jj: np.ndarray,
+) -> None:
+    """:func:`_best` of the request into each of ``vehicles``' rows (their plans' arrays,
+    cut to their own widths), into ``cost``, ``ii``, ``jj``."""
+    for k in range(len(vehicles)):
+        v = vehicles[k]
+        w, m = n_stops[v] + 1, n_slots[v]
+        cost[k], ii[k], jj[k] = _best(
+            plan_f[v, :, :w], plan_i[v, :, :w], slot_f[v, :, :m], slot_i[v, :, :m], ends[v], qf, qi,
+            t_rows, d_rows, ed, arc_ptr, arc_to, arc_td, fac, par, cap_between,
+        )  # fmt: skip
 
 
 @njit(cache=True)
