@@ -25,7 +25,7 @@ from prebook_sumo.planning.offline.local_kernel import (
     compiled_choice,
 )
 from prebook_sumo.planning.offline.memo import MemoOracle
-from prebook_sumo.planning.schedule import make_trip
+from prebook_sumo.planning.schedule import make_trip, stops_for
 
 from conftest import DEMO_NET
 from fakes import PARAMS, PlaneOracle
@@ -172,6 +172,37 @@ def test_the_fleet_stores_choices_are_each_plans_choice(net, seed):
             ]
             found += sum(g is not None for g in got)
         assert found
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_a_rebuilt_plans_arrays_and_sums_are_the_built_plans(net, seed):
+    """A plan made by replaced() resumes its sums and its states' positions from the plan
+    it was made from (with or without that plan's arrays built): the same arrays and sums,
+    to the bit, as the plan built from scratch."""
+    plans, trips, others, memo = _plans(net, 120 + seed, params=PARAMS)
+    legs = NetLegs.of(memo)
+    rng = random.Random(seed)
+    made = 0
+    for plan in plans:
+        for trip in others[:12]:
+            if rng.random() < 0.5:
+                PlanArrays.of(plan, trips, memo, legs)
+            found = compiled_choice(plan, trip, trips, memo, PARAMS, legs)
+            if found is None:
+                continue
+            _, i, j = found
+            pickup, dropoff = stops_for(trip)
+            stops = (*plan.stops[:i], pickup, *plan.stops[i:j], dropoff, *plan.stops[j:])
+            got = plan.replaced(stops, i, trips, memo, PARAMS)
+            ref = VehiclePlan.build(plan.vehicle, stops, trips, memo, PARAMS)
+            a, b = PlanArrays.of(got, trips, memo, legs), PlanArrays.of(ref, trips, memo, legs)
+            for x, y in ((a.f, b.f), (a.i, b.i), (a.slot_f, b.slot_f), (a.slot_i, b.slot_i), (a.end, b.end)):
+                assert np.array_equal(x, y, equal_nan=True)
+            assert got.sums(trips, memo) == ref.sums(trips, memo)
+            assert got._base is None  # both used: the base is dropped
+            plan = got
+            made += 1
+    assert made
 
 
 @pytest.mark.parametrize("seed", range(4))

@@ -85,6 +85,7 @@ class PlanSums:
     served: tuple[RequestId, ...] = ()
     served_before: tuple[int, ...] = (0,)
     abs_lateness: float = 0.0
+    abs_before: tuple[float, ...] = (0.0,)  # abs_lateness's running sum after k stops
 
 
 class PlanStates(Sequence[VehicleState]):
@@ -161,6 +162,10 @@ class VehiclePlan:
     # the compiled local check's arrays of this plan (local_kernel.PlanArrays), built on
     # first use: plans are replaced, never changed in place
     compiled: object = field(default=None, repr=False, compare=False)
+    # a plan made by replaced(): its first ``keep`` stops, and the sums and compiled
+    # arrays of the plan it was made from, to resume from (not the plan itself: a chain
+    # of plans would keep the search's whole history alive); dropped once used
+    _base: tuple[int, PlanSums | None, object] | None = field(default=None, repr=False, compare=False)
 
     @classmethod
     def build(
@@ -260,6 +265,7 @@ class VehiclePlan:
             PlanStates(old.prefix(keep), stops, times, starts),
             self.loads[:keep] + self._loads(self.loads[keep], stops[keep:]),
             starts=starts,
+            _base=(keep, self._sums, self.compiled),
         )
 
     def inserted(
@@ -319,9 +325,17 @@ class VehiclePlan:
     def sums(self, trips: Mapping[RequestId, TripSpec], oracle: NetworkOracle) -> PlanSums:
         """The plan's :class:`PlanSums` (computed once: plans are replaced, never changed)."""
         if self._sums is None:
-            dist, late, served, before = [0.0], [0.0], [], [0]
-            pos, d, lateness, magnitude = self.vehicle.position, 0.0, 0.0, 0.0
-            for stop, start in zip(self.stops, self.starts, strict=True):
+            keep, base = (0, None) if self._base is None else self._base[:2]
+            if base is None:
+                keep, dist, late, served, before, mag = 0, [0.0], [0.0], [], [0], [0.0]
+                pos = self.vehicle.position
+            else:  # the same sums, resumed after the unchanged first ``keep`` stops
+                dist, late = list(base.distance[: keep + 1]), list(base.lateness[: keep + 1])
+                served = list(base.served[: base.served_before[keep]])
+                before, mag = list(base.served_before[: keep + 1]), list(base.abs_before[: keep + 1])
+                pos = self.stops[keep - 1].position if keep else self.vehicle.position
+            d, lateness, magnitude = dist[-1], late[-1], mag[-1]
+            for stop, start in zip(self.stops[keep:], self.starts[keep:], strict=True):
                 d += oracle.distance(pos, stop.position)
                 if stop.kind is StopKind.DROPOFF:
                     term = start - trips[stop.request_id].earliest_pickup
@@ -331,11 +345,20 @@ class VehiclePlan:
                 dist.append(d)
                 late.append(lateness)
                 before.append(len(served))
+                mag.append(magnitude)
                 pos = stop.position
             end = self.vehicle.end_constraint
             end_d = oracle.distance(pos, end.position) if end is not None else 0.0
-            self._sums = PlanSums(tuple(dist), tuple(late), end_d, tuple(served), tuple(before), magnitude)
+            self._sums = PlanSums(
+                tuple(dist), tuple(late), end_d, tuple(served), tuple(before), magnitude, tuple(mag)
+            )
+            self._drop_base()
         return self._sums
+
+    def _drop_base(self) -> None:
+        """Forget the base once the sums and the compiled arrays no longer need it."""
+        if self._base is not None and self._sums is not None and self.compiled is not None:
+            self._base = None
 
 
 def fast_best_insertion(

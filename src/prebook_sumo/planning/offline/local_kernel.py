@@ -228,8 +228,18 @@ class PlanArrays:
         positions = [plan.vehicle.position, *(s.position for s in stops)]
         f = np.full((9, n + 1), np.nan)
         i = np.zeros((5, n + 1), dtype=np.int64)
-        i[_ST_E] = [index[p.edge] for p in positions]
-        f[_ST_X] = [p.offset for p in positions]
+        base = plan._base
+        if base is not None and isinstance(base[2], PlanArrays):
+            # the states' positions of the unchanged first ``keep`` stops, from the plan
+            # this one was made from
+            keep, old = base[0], base[2]
+            i[_ST_E, : keep + 1] = old.i[_ST_E, : keep + 1]
+            f[_ST_X, : keep + 1] = old.f[_ST_X, : keep + 1]
+            i[_ST_E, keep + 1 :] = [index[p.edge] for p in positions[keep + 1 :]]
+            f[_ST_X, keep + 1 :] = [p.offset for p in positions[keep + 1 :]]
+        else:
+            i[_ST_E] = [index[p.edge] for p in positions]
+            f[_ST_X] = [p.offset for p in positions]
         i[_KIND, :n] = kinds
         i[_KIND, n] = -1
         i[_SLOT, :n] = slots
@@ -251,6 +261,7 @@ class PlanArrays:
         end[3] = _plan_legs(f, i, slot_f, int(end[0]), end[1], *legs.arrays)
         arrays = cls(f, i, slot_f, slot_i, end)
         plan.compiled = arrays
+        plan._drop_base()
         return arrays
 
 
