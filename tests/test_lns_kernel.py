@@ -223,13 +223,16 @@ def test_lns_with_the_compiled_check_is_the_lns_with_python(net, seed, monkeypat
     seed and number of rounds on the demo net; the compiled check did run."""
     trips, vehicles, _ = _instance(net, 300 + seed, n_requests=90, n_vehicles=5, params=PARAMS)
     calls = []
-    real = local_kernel._best
 
-    def counted(*args):
-        calls.append(1)
-        return real(*args)
+    def counted(real):
+        def call(*args):
+            calls.append(1)
+            return real(*args)
 
-    monkeypatch.setattr(local_kernel, "_best", counted)
+        return call
+
+    for kernel in ("_best", "_best_of"):  # the compiled check's entries
+        monkeypatch.setattr(local_kernel, kernel, counted(getattr(local_kernel, kernel)))
 
     def plan(kernel: str):
         config = LnsConfig(
