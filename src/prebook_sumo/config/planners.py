@@ -151,9 +151,10 @@ class LnsConfig:
     workers: int = _f(
         1,
         "processes searching at once: 1 = one search; w > 1 splits the fleet at random into w "
-        "groups each epoch, searches each group (its vehicles, their requests, a random share of "
-        "the rejected pre-bookings) in its own process and merges them (never worse than the "
-        "epoch's start); time_limit is then the wall time of w cores",
+        "groups each epoch, searches each group (its vehicles, their requests, the rejected "
+        "pre-bookings whose nearest vehicle is in it) in its own process and merges them (never "
+        "worse than the epoch's start); time_limit is then spent on the epochs' critical path "
+        "(the split and merge plus the slowest group), the wall time of w idle cores",
         **_range(1, 256),
     )
     epoch: float = _f(
