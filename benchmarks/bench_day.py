@@ -25,10 +25,12 @@ import tempfile
 import time
 from pathlib import Path
 
-from prebook_sumo.config import load_config
+from prebook_sumo.config import Config, load_config
 from prebook_sumo.errors import PrebookSumoError
 from prebook_sumo.planning.recording import BatchRecorder
+from prebook_sumo.results.run_dir import RunState, claim, config_inputs, write_marker
 from prebook_sumo.simulation.loop import CoSimulation
+from prebook_sumo.simulation.record import RunResult
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -39,7 +41,13 @@ def main() -> None:
     ap.add_argument("--hours", type=float, default=None, help="hours from simulation.start")
     ap.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE")
     ap.add_argument("--stop-after", type=float, default=None, help="stop after H hours (whole-period plans)")
-    ap.add_argument("--output", type=Path, default=None, help="run folder (default: a temporary one)")
+    ap.add_argument(
+        "--output",
+        type=Path,
+        default=None,
+        help="a new run folder, marked as `run` marks it (default: a temporary one)",
+    )
+    ap.add_argument("--overwrite", action="store_true", help="clear an earlier run in --output first")
     ap.add_argument("--record", type=Path, default=None, help="dump every batch's inputs to this file")
     ap.add_argument("--record-vehicles", type=int, default=2, help="vehicles kept per recorded batch")
     ap.add_argument(
@@ -54,7 +62,28 @@ def main() -> None:
         end = cfg.simulation.start + 3600 * args.hours
         cfg = load_config(args.config, [f"simulation.end={end}", *overrides])
     tmp = tempfile.TemporaryDirectory()
-    out = args.output or Path(tmp.name)
+    # a named --output becomes a run folder as `prebook-sumo run` makes it (a fresh folder,
+    # marked by run.json), so that `prebook-sumo audit` and `report` take it
+    command = " ".join(["bench_day.py", *sys.argv[1:]])
+    out = (
+        Path(tmp.name)
+        if args.output is None
+        else claim(args.output, config_inputs(cfg), overwrite=args.overwrite, command=command)
+    )
+    t0 = time.perf_counter()
+    try:
+        result, sim, setup = _run(cfg, out, args)
+    except BaseException as exc:
+        if args.output is not None:
+            write_marker(out, RunState.STOPPED, reason=f"{type(exc).__name__}: {exc}")
+        raise
+    if args.output is not None:
+        write_marker(out, RunState.COMPLETE)
+    total = time.perf_counter() - t0
+    report(cfg, sim, result.kpis, setup, total)
+
+
+def _run(cfg: Config, out: Path, args: argparse.Namespace) -> tuple[RunResult, CoSimulation, float]:
     t0 = time.perf_counter()
     with CoSimulation(cfg, out, progress=False) as sim:
         # the SUMO speed calibration belongs to the setup: probed once (~1 min on Manhattan)
@@ -71,11 +100,10 @@ def main() -> None:
             sim.operator.record = recorder
         sim.run(None if args.stop_after is None else cfg.simulation.start + 3600 * args.stop_after)
         result = sim.finish()
-    total = time.perf_counter() - t0
     if recorder is not None:
         recorder.save(args.record)
         print(f"recorded {len(recorder.batches)} batches to {args.record}")
-    report(cfg, sim, result.kpis, setup, total)
+    return result, sim, setup
 
 
 def report(cfg: object, sim: CoSimulation, kpis: dict, setup: float, total: float) -> None:
