@@ -66,6 +66,8 @@ def main() -> None:
     plain = planner.base(pre, states, sc.network, params)
     shaped = planner(pre, states, sc.network, params)
     print(f"{len(pre)} pre-bookings, {len(states)} vehicles; {planner.last_stats}")
+    if planner.search is not None:
+        print(f"ghosts fitted around the plain plan: {planner.last_search}")
     for name, res in (("plain", plain), ("forecast", shaped)):
         n, gap = slack(res.schedules, states, sc.trips, sc.network, params)
         print(

@@ -16,6 +16,7 @@ from prebook_sumo.model import Request, RequestKind, Stop, StopKind, VehicleStat
 from prebook_sumo.network.oracle import SumoNetwork, TravelTimeFactors
 from prebook_sumo.planning.offline.fbo import FboPlanner
 from prebook_sumo.planning.offline.forecast import ForecastPlanner, _strip, with_forecast
+from prebook_sumo.planning.offline.ghost_search import SearchSettings, fit_ghosts
 from prebook_sumo.planning.offline.insertion import InsertionPlanner
 from prebook_sumo.planning.offline.lns import LnsPlanner
 from prebook_sumo.planning.operator import PREBOOKING
@@ -207,10 +208,11 @@ def test_file_demand_needs_a_forecast_file(tmp_path):
 
 
 @pytest.mark.sumo
-@pytest.mark.parametrize("method", ["none", "ghosts"])
+@pytest.mark.parametrize("method", ["none", "ghosts", "ghosts-plain"])
 def test_forecast_plan_holds_in_sumo(tmp_path, method):
-    """Half the demo pre-booked, forecast off and on: the run completes, every accepted
-    pre-booking is served and the strict audit passes."""
+    """Half the demo pre-booked, forecast off and on (both shapings): the run completes,
+    every accepted pre-booking is served and the strict audit passes."""
+    method, _, shaping = method.partition("-")
     cfg = load_config(
         DEMO_CONFIG,
         [
@@ -218,6 +220,8 @@ def test_forecast_plan_holds_in_sumo(tmp_path, method):
             "output.progress=false",
             "demand.prebooking_share=0.5",
             f"operator.forecast.method={method}",
+            f"operator.forecast.shaping={shaping or 'joint'}",
+            "operator.forecast.shape_rounds=300",
         ],
     )
     result = run(cfg, tmp_path, progress=False)
@@ -287,3 +291,79 @@ def test_a_repair_round_that_serves_fewer_is_rolled_back():
     assert set(plain.accepted) <= after and len(after) == len(served) + back
     for v, p in zip(vehicles, out, strict=True):
         assert evaluate(v, p.stops, by_id, ORACLE, PARAMS).feasible
+
+
+FIT = SearchSettings(rounds=150, time_limit=3600.0, seed=0, kernel="python")
+
+
+@pytest.mark.parametrize("base", BASES)
+@pytest.mark.parametrize("seed", [0, 1, 2, 3])
+def test_fitted_ghosts_never_cost_an_answer(base, seed):
+    """shaping=plain: the plan is feasible and ghost-free, accepts every pre-booking the
+    plain plan accepts, so the shaped plan is always the one used."""
+    trips, vehicles = loaded_instance(seed)
+    plain = BASES[base]()(trips, vehicles, ORACLE, PARAMS)
+    planner = ForecastPlanner(BASES[base](), ghosts_on_plane(30, seed), search=FIT)
+    result = planner(trips, vehicles, ORACLE, PARAMS)
+    check_result(result, trips, vehicles)
+    assert not any(is_ghost(s.request_id) for plan in result.schedules.values() for s in plan)
+    assert plain.accepted <= result.accepted
+    st, fit = planner.last_stats, planner.last_search
+    assert st.used == "shaped" and st.plain_refused == 0
+    assert fit.rounds == FIT.rounds and st.ghosts_planned == fit.ghosts_served > 0
+    assert fit.ghosts_served >= fit.ghosts_inserted  # a round never loses what it had
+
+
+def test_fit_ghosts_keeps_every_served_pre_booking_in_every_kept_round():
+    """fit_ghosts directly: the plain plan's pre-bookings are all still in the fitted
+    schedules, each served once, every schedule feasible with the ghosts; and the rounds
+    fit more ghosts than the first insertion on some instance (the search does something)."""
+    gained = 0
+    for seed in range(4):
+        trips, vehicles = loaded_instance(seed)
+        by_id = {t.id: t for t in trips}
+        plain = BASES["insertion"]()(trips, vehicles, ORACLE, PARAMS)
+        ghosts = {g.id: g for g in (make_trip(r, ORACLE, PARAMS) for r in ghosts_on_plane(30, seed)(ORACLE))}
+        fitted, st = fit_ghosts(plain.schedules, by_id, ghosts, vehicles, ORACLE, PARAMS, FIT)
+        picks = [s.request_id for stops in fitted.values() for s in stops if s.kind is StopKind.PICKUP]
+        assert len(picks) == len(set(picks)) and set(plain.accepted) <= set(picks)
+        every = {**by_id, **ghosts}
+        for v in vehicles:
+            assert evaluate(v, fitted[v.id], every, ORACLE, PARAMS).feasible
+        assert st.ghosts_served == sum(is_ghost(r) for r in picks)
+        assert st.real_added == len(set(picks) - set(plain.accepted) - set(ghosts))
+        gained += st.ghosts_served > st.ghosts_inserted
+    assert gained >= 1
+
+
+def test_fitted_ghosts_change_the_plan_and_are_deterministic():
+    """The fitted ghosts move the real schedules on some instance; the same seed gives the
+    same plan twice."""
+    changed = 0
+    for seed in range(4):
+        trips, vehicles = loaded_instance(seed)
+        plain = BASES["insertion"]()(trips, vehicles, ORACLE, PARAMS)
+        a = ForecastPlanner(BASES["insertion"](), ghosts_on_plane(30, seed), search=FIT)(
+            trips, vehicles, ORACLE, PARAMS
+        )
+        b = ForecastPlanner(BASES["insertion"](), ghosts_on_plane(30, seed), search=FIT)(
+            trips, vehicles, ORACLE, PARAMS
+        )
+        assert a.schedules == b.schedules and a.accepted == b.accepted
+        changed += a.schedules != plain.schedules
+    assert changed >= 2
+
+
+def test_the_factory_passes_the_plain_shaping():
+    """operator.forecast.shaping=plain gives a planner with the search settings of the
+    config (rounds, budget, seed, the LNS's moves); joint gives none."""
+    over = ["operator.forecast.method=ghosts", "operator.prebooking=insertion"]
+    shape = [
+        "operator.forecast.shaping=plain",
+        "operator.forecast.shape_rounds=7",
+        "operator.lns.max_remove=9",
+    ]
+    cfg = load_config(DEMO_CONFIG, [*over, *shape])
+    planner = with_forecast(PREBOOKING["insertion"])(cfg)
+    assert planner.search is not None and planner.search.rounds == 7 and planner.search.max_remove == 9
+    assert with_forecast(PREBOOKING["insertion"])(load_config(DEMO_CONFIG, over)).search is None

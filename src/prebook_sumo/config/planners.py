@@ -193,6 +193,24 @@ class ForecastConfig:
         "method=ghosts: use the shaped plan only if it accepts every pre-booking the plain plan "
         "accepts (false: if it accepts at least as many, with an offline objective no worse)",
     )
+    shaping: Literal["joint", "plain"] = _f(
+        "joint",
+        "method=ghosts: joint (the ghosts planned with the pre-bookings by the planner, then what "
+        "they displaced put back) or plain (the ghosts fitted around the plain plan by LNS rounds "
+        "that never leave one of its pre-bookings out; for a fleet the pre-bookings saturate, "
+        "where joint loses pre-bookings; the moves are operator.lns's)",
+    )
+    shape_rounds: int = _f(
+        20_000,
+        "method=ghosts, shaping=plain: rounds of the search that fits the ghosts",
+        **_range(0, 1e9),
+    )
+    shape_time_limit: float = _f(
+        600.0,
+        "method=ghosts, shaping=plain: wall-time budget of that search [s]; reproducible only "
+        "when shape_rounds binds first",
+        **_range(0, DAY),
+    )
     reinsert_vehicles: int = _f(
         50,
         "method=ghosts: nearest vehicles (by expected position) tried when a pre-booking the ghosts "

@@ -35,6 +35,12 @@ is shared with the online step): the wrapper enforces it instead of the objectiv
    least as many, with an offline objective no worse). Either way the result passes the offline audit
    (:func:`~prebook_sumo.planning.offline.common.audit`): never an infeasible plan, never a
    pre-booking refused that the plain planner accepts.
+
+With ``search`` set (``operator.forecast.shaping: plain``) step 2 is different: the ghosts
+are not planned with the pre-bookings but fitted around the plain plan by a search that
+never leaves one of its pre-bookings out (:mod:`~prebook_sumo.planning.offline.ghost_search`),
+and then stripped; steps 3-5 are the same (step 3 only for what a stripped, rebuilt schedule
+left out). That is the shaping for a fleet the pre-bookings alone saturate.
 """
 
 from __future__ import annotations
@@ -53,6 +59,7 @@ from prebook_sumo.model import Request, RequestId, ServiceParams, StopKind, Trip
 from prebook_sumo.network.oracle import NetworkOracle
 from prebook_sumo.planning.interfaces import OfflineResult, PrebookingPlanner
 from prebook_sumo.planning.offline.common import audit, check_inputs, sort_key
+from prebook_sumo.planning.offline.ghost_search import SearchSettings, SearchStats, fit_ghosts
 from prebook_sumo.planning.offline.insertion import VehiclePlan
 from prebook_sumo.planning.offline.lns_ops import Context, PlanState, nearest_in_space, regret_insert, remove
 from prebook_sumo.planning.offline.local_insert import exact_best_insertion
@@ -92,8 +99,10 @@ class ForecastPlanner:
     some pre-bookings the plain plan accepts, if it accepts at least as many and its offline
     objective is no worse. ``repair_rounds`` bounds the repair of step 4 (0: none); each round
     removes ``repair_remove`` requests at most (at least 2), drawn by a RNG seeded with
-    ``repair_seed``. Deterministic when ``base`` and ``ghosts`` are (the repair counts rounds,
-    not seconds).
+    ``repair_seed``. ``search`` fits the ghosts around the plain plan instead of planning them
+    with the pre-bookings (module docstring; its stats in ``last_search``). Deterministic when
+    ``base`` and ``ghosts`` are (the repair counts rounds, not seconds; the search when its
+    rounds end before its time limit).
     """
 
     def __init__(
@@ -106,6 +115,7 @@ class ForecastPlanner:
         repair_rounds: int = 0,
         repair_remove: int = 6,
         repair_seed: int = 0,
+        search: SearchSettings | None = None,
     ) -> None:
         if repair_rounds < 0 or repair_remove < 2:
             raise ValueError(
@@ -118,12 +128,14 @@ class ForecastPlanner:
         self.require_plain_answers = require_plain_answers
         self.ghosts = ghosts
         self.reinsert_vehicles = reinsert_vehicles
+        self.search = search
         self.last_stats = ForecastStats()
+        self.last_search = SearchStats()
 
     def __repr__(self) -> str:
         return (
             f"ForecastPlanner({self.base!r}, reinsert_vehicles={self.reinsert_vehicles}, "
-            f"repair_rounds={self.repair_rounds})"
+            f"repair_rounds={self.repair_rounds}, search={self.search!r})"
         )
 
     def __call__(
@@ -145,12 +157,24 @@ class ForecastPlanner:
                 plain_accepted=len(plain.accepted), plain_objective=plain.objective
             )
             return _with_runtime(plain, time.perf_counter() - start)
-        joint = self.base([*trips, *ghosts], vehicles, oracle, params)
-        # pre-bookings the plain plan refuses leave with the ghosts: they go back in only
-        # after every pre-booking the plain plan accepts has its place again
-        extra = {r for r in joint.accepted if r in by_id and r not in plain.accepted}
-        plans, rebuilt, left_out = _strip(joint.schedules, vehicles, by_id, oracle, params, extra)
-        pool = (set(by_id) - {r for r in joint.accepted if r in by_id}) | left_out | extra
+        if self.search is not None:  # shaping "plain": the ghosts fitted around the plain plan
+            fitted, found = fit_ghosts(
+                plain.schedules, by_id, {g.id: g for g in ghosts}, vehicles, oracle, params, self.search
+            )
+            self.last_search = found
+            in_fit = {s.request_id for stops in fitted.values() for s in stops if s.kind is StopKind.PICKUP}
+            joint_real, ghosts_planned = sum(r in by_id for r in in_fit), found.ghosts_served
+            plans, rebuilt, left_out = _strip(fitted, vehicles, by_id, oracle, params)
+            pool = (set(by_id) - in_fit) | left_out
+        else:
+            joint = self.base([*trips, *ghosts], vehicles, oracle, params)
+            joint_real = sum(r in by_id for r in joint.accepted)
+            ghosts_planned = sum(is_ghost(r) for r in joint.accepted)
+            # pre-bookings the plain plan refuses leave with the ghosts: they go back in only
+            # after every pre-booking the plain plan accepts has its place again
+            extra = {r for r in joint.accepted if r in by_id and r not in plain.accepted}
+            plans, rebuilt, left_out = _strip(joint.schedules, vehicles, by_id, oracle, params, extra)
+            pool = (set(by_id) - {r for r in joint.accepted if r in by_id}) | left_out | extra
         order = sorted(pool, key=lambda r: (r not in plain.accepted, sort_key(by_id[r])))
         reinserted = 0
         for rid in order:
@@ -180,9 +204,9 @@ class ForecastPlanner:
             use_shaped = len(shaped.accepted) >= len(plain.accepted) and shaped.objective <= plain.objective
         self.last_stats = ForecastStats(
             ghosts=len(ghosts),
-            ghosts_planned=sum(is_ghost(r) for r in joint.accepted),
+            ghosts_planned=ghosts_planned,
             plain_accepted=len(plain.accepted),
-            joint_accepted=sum(r in by_id for r in joint.accepted),
+            joint_accepted=joint_real,
             rebuilt_vehicles=rebuilt,
             reinserted=reinserted,
             repair_rounds=rounds,
@@ -322,10 +346,23 @@ class ForecastFactory:
         fc: ForecastConfig = cfg.operator.forecast
         if fc.method == "none":
             return base
+        lns = cfg.operator.lns
+        search = SearchSettings(
+            rounds=fc.shape_rounds,
+            time_limit=fc.shape_time_limit,
+            seed=fc.seed,
+            min_remove=lns.min_remove,
+            max_remove=lns.max_remove,
+            retry_rejected=lns.retry_rejected,
+            regret_k=lns.regret_k,
+            candidate_vehicles=lns.candidate_vehicles,
+            kernel=lns.kernel,
+        )
         return ForecastPlanner(
             base,
             functools.partial(ghost_requests, cfg),
             reinsert_vehicles=fc.reinsert_vehicles,
             require_plain_answers=fc.require_plain_answers,
             repair_rounds=fc.repair_rounds,
+            search=search if fc.shaping == "plain" else None,
         )

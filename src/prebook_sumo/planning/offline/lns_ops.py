@@ -160,6 +160,10 @@ class PlanState:
     def begin(self) -> None:
         self._undo, self._undo_where, self._undo_objective = {}, {}, self.objective
 
+    def changed_in_round(self) -> list[int]:
+        """The vehicles whose plan was replaced since :meth:`begin`, ascending."""
+        return sorted(self._undo)
+
     def set_plan(self, i: int, plan: VehiclePlan) -> None:
         self._undo.setdefault(i, self.plans[i])
         old = {s.request_id for s in self.plans[i].stops if s.kind is StopKind.PICKUP}
