@@ -460,6 +460,13 @@ CASES: list[Case] = [
         },
     ),
     Case(
+        "bg_warmup_before_zero",
+        "background",
+        [*RUN, "--set", "background.file={d}/bg.csv", "--set", "background.warmup=60"],
+        r"background\.warmup = 60 s must be <= simulation\.start = 0 s",
+        {"bg.csv": HEADER + GOOD_ROW},
+    ),
+    Case(
         "bg_missing",
         "background",
         [*RUN, "--set", "background.file={d}/none.xml"],

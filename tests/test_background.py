@@ -212,3 +212,35 @@ def test_background_ids_must_not_clash_with_the_fleet(tmp_path: Path) -> None:
     cfg = load_config(DEMO_CONFIG, [f"background.file={clash}"])
     with pytest.raises(DemandError, match="'v003' is also a fleet vehicle's id"):
         prepare_background(cfg, {}, tmp_path, reserved_ids=frozenset({"v003"}))
+
+
+def test_a_background_warm_up_fills_the_streets_before_the_fleet_enters(tmp_path: Path, demo_network) -> None:
+    """``background.warmup``: SUMO starts before ``simulation.start`` with the background
+    alone, so that the fleet does not meet empty streets. The fleet enters at the start, the
+    per-edge outputs and the background's trip statistics begin there, and the audit holds."""
+    src = _background_csv(tmp_path / "bg.csv", demo_network, per_hour=1400)
+    out = tmp_path / "run"
+    cfg = load_config(
+        DEMO_CONFIG,
+        ["simulation.start=600", "simulation.end=1200", "simulation.drain=600", f"background.file={src}",
+         "background.warmup=600", "operator.online=insertion", "output.progress=false"],
+    )  # fmt: skip
+    k = run(cfg, out).kpis
+    rep = audit_run(out)
+    assert rep.ok, rep.violations
+    trips = [el.attrib for el in ET.parse(out / "tripinfo.xml").getroot().iter("tripinfo")]
+    bg = [t for t in trips if t["id"].startswith("bg_")]
+    early = [t for t in bg if float(t["depart"]) < 600]
+    assert len(early) > 50  # the warm-up's cars drove before the start ...
+    # ... and are not the window's: the statistics count the cars departing from the start on
+    assert k["background_trips"]["inserted"] == len(bg) - len(early) > 50
+    fleet = [t for t in trips if not t["id"].startswith("bg_")]
+    assert fleet and min(float(t["depart"]) for t in fleet) >= 600
+    stops = pd.read_csv(out / "vehicle_stops.csv")
+    assert stops["arrival"].min() >= 600
+    with open_xml(out / "edgedata.xml.gz") as fh:
+        begins = [float(el.get("begin")) for el in ET.parse(fh).getroot().iter("interval")]
+    assert begins and min(begins) == 600
+    # SUMO cannot begin before 0 s
+    with pytest.raises(ConfigError, match=r"background\.warmup = 900 s must be <= simulation\.start = 600 s"):
+        load_config(DEMO_CONFIG, ["simulation.start=600", f"background.file={src}", "background.warmup=900"])

@@ -268,6 +268,12 @@ def _check_cross_fields(cfg: Config, ctx: _Ctx) -> None:
                 f"{at('background.file')} = {bg} must be a request CSV (.csv) or a SUMO route/trip "
                 "file (.xml)"
             )
+    warmup, start = cfg.background.warmup, cfg.simulation.start
+    if warmup > start:
+        raise ConfigError(
+            f"{blame('background.warmup', 'simulation.start')}background.warmup = {warmup:g} s must be "
+            f"<= simulation.start = {start:g} s: SUMO cannot start before 0 s"
+        )
     if dem.source == "file":
         if dem.file is None:
             raise ConfigError(

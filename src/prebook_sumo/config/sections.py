@@ -259,6 +259,14 @@ class BackgroundConfig:
         "time loss follow the hourly TLC factor; `python -m prebook_sumo.data.background_scale RUN_DIR` "
         "proposes one from a run",
     )
+    warmup: float = _f(
+        0.0,
+        "with background.file: SUMO starts this long before simulation.start with the background "
+        "alone (its trips departing from start - warmup on), so that the fleet meets streets as full "
+        "as the hour's and not empty ones; SUMO's per-edge outputs begin at simulation.start, and the "
+        "background's trip statistics count cars departing from then on [s]; <= simulation.start",
+        **_range(0, DAY),
+    )
 
 
 @dataclass(frozen=True)

@@ -155,13 +155,17 @@ def edge_traffic(edgedata: Path, top: int = 10) -> dict[str, Any]:
     return dict(plain(read_edge_traffic(edgedata, top)))
 
 
-def read_background_trips(tripinfo: Path, fleet: set[str]) -> BackgroundTrips:
-    """What the cars that are not ours did, from SUMO's tripinfo (unfinished ones are
-    written with ``arrival`` -1 at the end of the run)."""
+def read_background_trips(tripinfo: Path, fleet: set[str], since: float = -math.inf) -> BackgroundTrips:
+    """What the cars that are not ours and departed at ``since`` or later did, from SUMO's
+    tripinfo (unfinished ones are written with ``arrival`` -1 at the end of the run; cars of
+    a background warm-up depart before the simulated window)."""
     n = done = 0
     km = duration = time_loss = depart_delay = 0.0
     for _, el in ET.iterparse(tripinfo):
         if el.tag == "tripinfo" and el.get("id", "") not in fleet:
+            if float(el.get("depart", 0) or 0) < since:
+                el.clear()
+                continue
             n += 1
             km += float(el.get("routeLength", 0) or 0) / 1000
             depart_delay += float(el.get("departDelay", 0) or 0)

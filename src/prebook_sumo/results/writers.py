@@ -300,7 +300,8 @@ class RunFiles:
         tripinfo = self.dir / "tripinfo.xml"
         if cfg.background.file is not None and tripinfo.is_file():
             fleet = set(fleet_ids) | set(odometers) | set(stops["vehicle"].astype(str))
-            kpis = kpis.with_background_trips(read_background_trips(tripinfo, fleet))
+            since = cfg.simulation.start  # not the cars of a background warm-up
+            kpis = kpis.with_background_trips(read_background_trips(tripinfo, fleet, since))
         return kpis
 
 

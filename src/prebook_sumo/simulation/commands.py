@@ -167,12 +167,15 @@ def open_session(
     begin: float | None = None,
 ) -> SumoSession:
     """The SUMO session of a run (not started yet); resumed: from the state ``load_state``
-    saved at ``begin``."""
+    saved at ``begin``. A fresh run with a background starts ``background.warmup`` before
+    ``simulation.start``; its per-edge outputs begin at the start either way."""
     sim = cfg.simulation
+    warmup = cfg.background.warmup if background is not None else 0.0
     return SumoSession(
         cfg.network.net_file,
         output_dir,
-        begin=sim.start if begin is None else begin,
+        begin=sim.start - warmup if begin is None else begin,
+        record_from=sim.start if begin is None else None,
         step_length=sim.step_length,
         seed=sim.seed,
         edgedata_period=cfg.output.edgedata_period,

@@ -204,6 +204,7 @@ class CoSimulation:
             self._say,
         )
         self.session.start()
+        self._warm_up(self.session, cfg.simulation.start)
         self.t = insert_fleet(
             self.vehicles.values(), self.scenario.start_positions, self.session, self.service.arrivals
         )
@@ -211,6 +212,15 @@ class CoSimulation:
         self.agenda.begin(self.t)
         self.bar.begin(self.t, self.ledger)
         return self.t
+
+    def _warm_up(self, session: SumoSession, start: float) -> None:
+        """Step SUMO with the background alone up to ``start`` (``background.warmup``; no
+        step when SUMO begins at the start). The steps count as SUMO's time."""
+        s0 = time.perf_counter()
+        t = session.time
+        while t < start - 1e-9:
+            t = session.step()
+        self.count.sumo_seconds += time.perf_counter() - s0
 
     def _sumo_step(self) -> float:
         s0 = time.perf_counter()

@@ -21,8 +21,15 @@ The trips come from ``background.file``:
 of departure (see :mod:`prebook_sumo.data.background_scale`).
 ``background.scale`` goes to SUMO's ``--scale`` (seeded dropping or duplicating of the
 loaded demand; the fleet, inserted through libsumo, is not scaled). Trips outside the
-simulated window ``[simulation.start, simulation.end + simulation.drain)`` are not written;
-their number is reported, not silently lost.
+simulated window ``[simulation.start - background.warmup, simulation.end + simulation.drain)``
+are not written; their number is reported, not silently lost.
+
+``background.warmup``: SUMO starts that long before ``simulation.start`` with the background
+alone (:class:`~prebook_sumo.simulation.loop.CoSimulation` steps it to the start before the
+fleet enters). Without it the streets are empty at the start and fill over the first
+minutes: on the Manhattan morning peak with coordinated signals, the fleet's stops planned
+in the first five minutes were reached 9-16 % early in the median (|abs| p90 52-55 %; over
+the whole hour 25-29 %), on learned times that were right for the rest of the hour.
 
 This module writes files only; :mod:`prebook_sumo.sumo.session` hands them to SUMO.
 """
@@ -91,7 +98,7 @@ def load_background(
     src = cfg.background.file
     if src is None:
         return None
-    begin = cfg.simulation.start
+    begin = cfg.simulation.start - cfg.background.warmup
     until = cfg.simulation.end + cfg.simulation.drain
     scale = cfg.background.scale
     emission = cfg.emissions.background_class if cfg.emissions.enabled else None

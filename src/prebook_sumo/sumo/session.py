@@ -88,6 +88,7 @@ class SumoSession(SumoProcess):
         emission_class: str | None = None,
         gui: bool = False,
         load_state: Path | None = None,
+        record_from: float | None = None,
     ) -> None:
         self.net_file = Path(net_file)
         # absolute: SUMO resolves file names in an additional file relative to that file
@@ -103,6 +104,8 @@ class SumoSession(SumoProcess):
         self.emission_class = emission_class
         self.gui = gui
         self.load_state = load_state  # a saved state to start from (at ``begin``, its time)
+        # the per-edge outputs' first interval starts here (a background warm-up before it)
+        self.record_from = begin if record_from is None else record_from
         self.subscribed: set[str] = set()  # vehicles whose road is subscribed
         # vehicles SUMO reported removed since the last vanished() (None: not asked yet)
         self._removed: set[str] | None = None
@@ -409,11 +412,12 @@ class SumoSession(SumoProcess):
             + ('    <param key="has.fcd.device" value="true"/>\n' if self.fcd_period > 0 else "")
             + "  </vType>\n"
             f'  <edgeData id="fleet_edges" file="{self.output_dir / EDGEDATA_ALL}" '
-            f'period="{self.edgedata_period:g}" excludeEmpty="true" withInternal="true"/>\n'
+            f'period="{self.edgedata_period:g}" begin="{self.record_from:g}" excludeEmpty="true" '
+            'withInternal="true"/>\n'
             # the fleet alone, for traffic-impact studies with background traffic
             f'  <edgeData id="fleet_only_edges" file="{self.output_dir / EDGEDATA_FLEET}" '
-            f'period="{self.edgedata_period:g}" excludeEmpty="true" withInternal="true" '
-            f'vTypes="{FLEET_VTYPE}"/>\n'
+            f'period="{self.edgedata_period:g}" begin="{self.record_from:g}" excludeEmpty="true" '
+            f'withInternal="true" vTypes="{FLEET_VTYPE}"/>\n'
             + (self._emission_data() if self.emission_class else "")
             + "</additional>\n"
         )
@@ -429,6 +433,7 @@ class SumoSession(SumoProcess):
         ):
             out += (
                 f'  <edgeData id="{ident}" type="emissions" file="{self.output_dir / name}" '
-                f'period="{EMISSIONS_PERIOD:g}" excludeEmpty="true" withInternal="true"{only}/>\n'
+                f'period="{EMISSIONS_PERIOD:g}" begin="{self.record_from:g}" excludeEmpty="true" '
+                f'withInternal="true"{only}/>\n'
             )
         return out
