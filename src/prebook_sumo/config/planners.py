@@ -201,14 +201,15 @@ class ForecastConfig:
         "where joint loses pre-bookings; the moves are operator.lns's)",
     )
     shape_rounds: int = _f(
-        20_000,
-        "method=ghosts, shaping=plain: rounds of the search that fits the ghosts",
+        10_000,
+        "method=ghosts, shaping=plain: rounds of the search that fits the ghosts (Manhattan day, "
+        "200 vehicles, 50 % pre-booked: ~13,000 rounds in 600 s on a loaded 2-core machine)",
         **_range(0, 1e9),
     )
     shape_time_limit: float = _f(
-        600.0,
-        "method=ghosts, shaping=plain: wall-time budget of that search [s]; reproducible only "
-        "when shape_rounds binds first",
+        3600.0,
+        "method=ghosts, shaping=plain: wall-time budget of that search [s], a safety: the run is "
+        "reproducible only when shape_rounds binds first",
         **_range(0, DAY),
     )
     reinsert_vehicles: int = _f(
