@@ -211,6 +211,16 @@ def test_learned_times_beat_calibrated_factors_under_signals(tmp_path: Path, sig
     assert warm["warm_start_drives"] == info["drives"]
     assert warm["drives"] > 2 * info["drives"] - 100  # its own drives on top
     assert warm["updates"] > info["updates"]  # learned times from the first batch on
+    # with pre-bookings: the pre-booking plan is pushed one step before the first batch
+    # gives the oracle the learned times; its ETAs are told again on them in that batch
+    _run(tmp_path / "warm_pb", signal_net, bg, [*warm_mode, "demand.prebooking_share=0.5"])
+    req = pd.read_csv(tmp_path / "warm_pb" / "requests.csv")
+    stops = pd.read_csv(tmp_path / "warm_pb" / "vehicle_stops.csv").dropna(subset=["plan_time"])
+    t_plan = req.loc[req["kind"] == "prebooked", "answer_time"].min()
+    assert (req.loc[req["kind"] == "prebooked", "answer_time"] == t_plan).all()
+    assert (stops["plan_time"] > t_plan).all()
+    first_batch = stops["plan_time"].min()
+    assert first_batch <= t_plan + 60 and (stops["plan_time"] == first_batch).sum() >= 5
     # z from the drives re-planned en route only: far fewer errors than from every drive
     assert info["z_drives"] == "all"
     driving = _run(tmp_path / "driving", signal_net, bg, [*learned_mode, "network.learned_z_drives=driving"])

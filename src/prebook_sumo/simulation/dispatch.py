@@ -69,6 +69,10 @@ class Dispatch:
         # operator in the next batch (see :meth:`rehome`)
         self.orphans: list[RequestId] = []
         self.rehomed = {"placed": 0, "lost": 0}  # what became of them (kpis.json)
+        # vehicles whose ETAs the pre-booking plan gave at the start, and the times' oracle
+        # updates then: see :meth:`_retime_offline_etas`
+        self.offline_etas: set[VehicleId] = set()
+        self.offline_etas_updates = 0
         # the oracle of the ETAs: the network's own times, or timed through the signal plans
         self.eta_oracle: NetworkOracle = network
         if cfg.network.signal_timed_etas:
@@ -97,6 +101,8 @@ class Dispatch:
         plans = {v.id: tuple(self.vehicles[v.id].queue) for v in states}
         plans.update({vid: tuple(s) for vid, s in result.schedules.items()})
         self._apply(t, states, plans)
+        self.offline_etas = {vid for vid, s in result.schedules.items() if s}
+        self.offline_etas_updates = self.service.times.updates
 
     def rehome(self, waiting: Iterable[RequestId]) -> None:
         """Accepted customers not yet picked up whose vehicle SUMO removed: the answer they
@@ -141,6 +147,27 @@ class Dispatch:
         self.rehomed["placed"] += len(again & set(decision.accepted))
         self.rehomed["lost"] += len(again & set(decision.rejected))
         self._apply(t, states, decision.plans)
+        self._retime_offline_etas(t, states)
+
+    def _retime_offline_etas(self, t: float, states: Sequence[VehicleState]) -> None:
+        """At the first batch, the ETAs of the pre-booking plan's stops again, on the
+        oracle's times now, if the first batch gave it new ones (live or learned times, e.g.
+        from ``network.learned_warm_start``): the plan is pushed at the start, one step
+        before the first batch hands the oracle its times, so its ETAs were on the hourly
+        factors. Measured on the Manhattan morning peak with coordinated signals and a warm
+        start: the first stops of vehicles parked at the start were reached 40-60 % earlier
+        than those ETAs said (32 of the 43 stops planned in the first ten minutes with an
+        |error| above 30 %). ETAs only: the plans and what the times learn stay as they were.
+        Plans the batch changed have their new ETAs already."""
+        vids, self.offline_etas = self.offline_etas, set()
+        if not vids or self.service.times.updates == self.offline_etas_updates:
+            return
+        for state in states:
+            veh = self.vehicles.get(state.id)
+            if state.id in vids and veh is not None and veh.queue:
+                key = (veh.queue[0].request_id, veh.queue[0].kind)
+                if veh.planned_arrival.get(key, (t, 0.0))[0] < t:  # not re-planned in this batch
+                    self._remember_eta(veh, state, t, learn=False)
 
     def _answered(self, t: float, accepted: Iterable[RequestId], rejected: Iterable[RequestId]) -> None:
         """Record the answers in id order: the planners hand them over as sets, whose order
@@ -168,7 +195,9 @@ class Dispatch:
             else:
                 self.service.push(veh, by_id[vid].position)
 
-    def _remember_eta(self, veh: Vehicle, state: VehicleState, t: float) -> None:
+    def _remember_eta(
+        self, veh: Vehicle, state: VehicleState, t: float, *, learn: bool | None = None
+    ) -> None:
         with self.network.expected_times():  # an ETA is the expected arrival, not a quantile
             trips, params = self.operator.trips, self.params
             arrivals = relaxed_arrivals(state, veh.queue, trips, self.network, params)
@@ -176,7 +205,7 @@ class Dispatch:
             if arrivals is not None and self.eta_oracle is not self.network:
                 etas = relaxed_arrivals(state, veh.queue, trips, self.eta_oracle, params)
         if arrivals is not None and etas is not None:
-            learn = self.service.times.learns_legs
+            learn = self.service.times.learns_legs if learn is None else learn
             sd = self._leg_sd(state, veh.queue[0].position) if learn and veh.queue else 0.0
             # the learned z is of errors against the mean the planners add z sd to
             veh.remember_plan(t, etas, learn=learn, leg_sd=sd, leg_arrival=arrivals[0] if arrivals else None)

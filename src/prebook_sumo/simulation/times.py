@@ -43,6 +43,7 @@ from prebook_sumo.sumo import SumoSession
 
 class TimesUpdater(Protocol):
     sumo_seconds: float
+    updates: int  # how often the oracle got new edge times (0: still on the hourly factors)
 
     def hour(self, t: float, session: SumoSession, fleet: Iterable[VehicleId]) -> None: ...
 
@@ -73,6 +74,7 @@ class FactorTimes:
         self.network = network
         self.calibration = calibration
         self.sumo_seconds = 0.0
+        self.updates = 0
 
     def hour(self, t: float, session: SumoSession, fleet: Iterable[VehicleId]) -> None:
         if self.calibration is None:
