@@ -4,6 +4,7 @@ sample is seeded, and the shaped plan holds in SUMO."""
 
 from __future__ import annotations
 
+import json
 import random
 
 import pandas as pd
@@ -233,6 +234,17 @@ def test_forecast_plan_holds_in_sumo(tmp_path, method):
     assert len(accepted) > 0 and (accepted["status"] == "served").all()
     assert not req["id"].astype(str).str.startswith(GHOST_PREFIX).any()
     assert result.kpis["promises"]["by_kind"]["prebooked"]["kept_share"] == 1.0
+    # kpis.json says what the ghosts did: which plan was used, what each accepted
+    fc = json.loads((tmp_path / "kpis.json").read_text()).get("forecast")
+    if method == "none":
+        assert fc is None
+    else:
+        assert fc["used"] in ("shaped", "plain") and fc["ghosts"] > 0
+        assert fc["plain_accepted"] == len(accepted) or fc["used"] == "shaped"
+        assert fc["shaped_accepted"] == len(accepted) or fc["used"] == "plain"
+        assert ("search" in fc) == (shaping == "plain")
+        if shaping == "plain":
+            assert fc["search"]["rounds"] == 300 and fc["plain_refused"] == 0
 
 
 @pytest.mark.parametrize("seed", [0, 1, 2, 3])

@@ -32,6 +32,7 @@ import logging
 import time
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field, replace
+from typing import Any
 
 from prebook_sumo.config import Config
 from prebook_sumo.model import (
@@ -55,7 +56,7 @@ from prebook_sumo.planning.interfaces import (
     PrebookingPlanner,
 )
 from prebook_sumo.planning.offline.fbo import FboPlanner
-from prebook_sumo.planning.offline.forecast import with_forecast
+from prebook_sumo.planning.offline.forecast import ForecastPlanner, forecast_section, with_forecast
 from prebook_sumo.planning.offline.insertion import InsertionPlanner
 from prebook_sumo.planning.offline.lns import LnsPlanner
 from prebook_sumo.planning.offline.travel_times import offline_oracle
@@ -268,6 +269,8 @@ class Operator:
         self.trips: dict[RequestId, TripSpec] = {}
         self.timings = OperatorTimings()
         self.record: Callable[[OnlineProblem], None] | None = None
+        # operator.forecast.method ghosts: what shaping the pre-booking plan did (kpis.json)
+        self.forecast: dict[str, Any] | None = None
         self.dynamic = DynamicPrebooking(
             functools.partial(self._prebooking_factory, config),  # not a lambda: checkpoints pickle it
             oracle,
@@ -286,6 +289,8 @@ class Operator:
         planner = self._prebooking_factory(self.config)
         result = planner(trips, vehicles, offline_oracle(self.config.operator, self.oracle), self.params)
         self.timings.offline_seconds += time.perf_counter() - t0
+        if isinstance(planner, ForecastPlanner):  # which plan was used, and why
+            self.forecast = forecast_section(planner)
         log.info(
             "pre-booking: %d accepted, %d rejected in %.1f s",
             len(result.accepted),

@@ -291,6 +291,7 @@ class CoSimulation:
             self.session,
             self.operator.dynamic,
             self.dispatch.rehomed if self.dispatch is not None else None,
+            self.operator.forecast,
         )
         self.close()
         for done in self.after_close:

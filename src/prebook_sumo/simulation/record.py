@@ -195,11 +195,12 @@ def extra_kpis(
     session: SumoSession | None,
     dynamic: DynamicPrebooking | None = None,
     rehomed: Mapping[str, int] | None = None,
+    forecast: Mapping[str, Any] | None = None,
 ) -> dict[str, Any]:
     """The sections of ``kpis.json`` besides the tables: travel-time updates, the demand
     loaded, pre-bookings made during the run, vehicles SUMO removed and what became of
     their waiting customers (``rehomed``: placed on another vehicle, or lost), the
-    background demand."""
+    background demand, and what the forecast's ghosts did to the pre-booking plan."""
     out = times.kpis() if times is not None else {}
     dem = scenario.cfg.demand
     if scenario.demand is not None and (
@@ -214,6 +215,8 @@ def extra_kpis(
         out["rehomed_customers"] = dict(rehomed or {"placed": 0, "lost": 0})
     if background is not None:
         out["background_demand"] = background_section(background, *end_state(session))
+    if forecast is not None:
+        out["forecast"] = dict(forecast)
     return out
 
 

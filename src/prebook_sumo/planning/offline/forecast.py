@@ -51,7 +51,8 @@ import logging
 import random
 import time
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass
+from typing import Any
 
 from prebook_sumo.config import Config, ForecastConfig
 from prebook_sumo.data.forecast import ghost_requests, is_ghost
@@ -88,6 +89,18 @@ class ForecastStats:
     used: str = "plain"  # "shaped" or "plain"
     plain_objective: float = 0.0
     shaped_objective: float = 0.0
+
+
+def forecast_section(planner: ForecastPlanner) -> dict[str, Any]:
+    """``kpis.json``'s ``forecast``: the last call's :class:`ForecastStats` (which plan was
+    used and what each accepted) and, with ``shaping: plain``, its search's
+    :class:`~prebook_sumo.planning.offline.ghost_search.SearchStats` under ``search``."""
+    out: dict[str, Any] = {
+        k: (float(v) if isinstance(v, float) else v) for k, v in asdict(planner.last_stats).items()
+    }
+    if planner.last_search != SearchStats():
+        out["search"] = asdict(planner.last_search)
+    return out
 
 
 class ForecastPlanner:
