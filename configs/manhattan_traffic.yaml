@@ -37,6 +37,10 @@ network:
   # included), planned on their 0.9-quantile; ETAs and detour promises on the mean
   travel_times: learned
   learned_quantile: 0.9
+  # a ride alone must fit the detour limit on its 0.93-quantile: on the morning peak this
+  # kept 97.9-98.8 % of the promises (96.6-97.6 % without) at 95-97 % of the no-signal
+  # net's customers served (README, learned travel times)
+  learned_detour_quantile: 0.93
   live_interval: 300
 background:
   file: ../sumo_net/manhattan_coord/background_day.csv
@@ -44,6 +48,9 @@ background:
   # morning peak calibrated so that the background's slowdown follows the hourly TLC factor
   # (python -m prebook_sumo.data.background_scale RUN_DIR proposes the next step)
   hourly_scale_file: manhattan_coord_background_hourly.csv
+  # a window that starts later in the day: SUMO starts with the background alone this long
+  # before it, so the fleet meets full streets (--set background.warmup=900; <= start)
+  warmup: 0
 fleet:
   size: 200
   capacity: 4
