@@ -37,10 +37,10 @@ network:
   # included), planned on their 0.9-quantile; ETAs and detour promises on the mean
   travel_times: learned
   learned_quantile: 0.9
-  # a ride alone must fit the detour limit on its 0.93-quantile: on the morning peak this
-  # kept 97.9-98.8 % of the promises (96.6-97.6 % without) at 95-97 % of the no-signal
-  # net's customers served (README, learned travel times)
-  learned_detour_quantile: 0.93
+  # a ride alone must fit the detour limit on its 0.94-quantile: on the morning peak this
+  # kept 98.4-98.9 % of the promises on three seeds (96.6-97.6 % without, 97.9-98.8 % with
+  # 0.93) at 92-94 % of the no-signal net's customers served (README, learned travel times)
+  learned_detour_quantile: 0.94
   live_interval: 300
 background:
   file: ../sumo_net/manhattan_coord/background_day.csv
